@@ -83,18 +83,18 @@ TEST(MagneticChains, TwoBeadsInAStaticFieldJoinAlongItAtTheRepulsionGap) {
   // the dipole torque turns the pair into the field and the attraction closes the gap until
   // the repulsion of eq. (6) balances 2 F0 / (R/a)^4 (aligned contact). Lubrication slows the
   // approach but sets no force at rest, so the end gap is the balance of the two laws.
-  // The sound speed is 0.5, not the stiff 2 eta0 / (rho0 h) = 4 of the other tests: the EOS's
+  // The sound speed is the stiff 2 eta0 / (rho0 h) = 4 of the other tests. The EOS's
   // background pressure 0.0104 rho0 c_s^2 (rho_ref = 0.99 rho0) pushes on the beads everywhere
-  // but in the dry neck between them, an adhesion that grows as c_s^2 (at c_s = 4 it is 16% of
-  // the attraction and the gap is 4.5% short; docs/VALIDATION.md, open item). At c_s = 0.5 it
-  // is < 0.5% of it, and this test checks the two force laws.
+  // but in the dry neck between them; the beads push each other with it there
+  // (fluid.body_background_pressure, docs/MODEL.md). Without that the pair is glued by 16% of
+  // its attraction and the gap comes out 4.5% short (0.955).
   SimulationParams p;
   p.box.kind = BoxParams::Kind::Periodic;
   p.box.lx = 10.0;
   p.box.ly = p.box.lz = 5.0;
   p.fluid.dx = 0.5; // a/dx = 2
   p.fluid.eta0 = 1.0;
-  p.fluid.sound_speed = 0.5; // approach speeds < 0.01: Mach < 0.02
+  p.fluid.sound_speed = 4.0;
   p.threads = 1;
   p.magnetics.field = MagneticParams::Field::Static;
   p.magnetics.direction = {1.0, 0.0, 0.0};

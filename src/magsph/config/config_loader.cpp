@@ -206,6 +206,7 @@ SimulationParams read_params(ConfigReader& reader) {
   f.no_slip_max_ratio =
       fluid.get("no_slip_max_ratio", f.no_slip_max_ratio, in_range(0.0, 100.0, kOpen));
   f.no_slip_rigid = fluid.get("no_slip_rigid", f.no_slip_rigid);
+  f.body_background_pressure = fluid.get("body_background_pressure", f.body_background_pressure);
   fluid.reject_unknown_keys();
 
   Section flow = root.section("flow");
@@ -362,6 +363,9 @@ std::string to_toml(const SimulationParams& p) {
         "cap of d_j/d_i in the Morris no-slip velocity, in (0, 100]");
   w.key("no_slip_rigid", std::string(p.fluid.no_slip_rigid ? "true" : "false"),
         "no-slip extrapolates the deviation from the rigid motion");
+  w.key("body_background_pressure",
+        std::string(p.fluid.body_background_pressure ? "true" : "false"),
+        "boundary particles of different bodies push with the EOS pressure at rho0");
 
   w.table("flow");
   w.key("shear_rate", p.flow.shear_rate, "[T^-1] wall-driven shear rate (walls only)");

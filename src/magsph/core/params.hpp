@@ -46,6 +46,11 @@ struct FluidParams {
   /// the body's rigid motion V + Omega x r (so a rigidly co-rotating fluid feels no stress);
   /// false, the literal rule, its velocity relative to the nearest surface point.
   bool no_slip_rigid = true;
+  /// Boundary particles of different bodies (bead-bead, bead-wall) push each other with the
+  /// fluid's background pressure p(rho0), the push of the fluid they keep out of the gap;
+  /// without it a uniform pressure presses touching beads together (docs/MODEL.md, "Background
+  /// pressure between bodies").
+  bool body_background_pressure = true;
 };
 
 /// Driving of the flow.

@@ -38,6 +38,20 @@ double lattice_shear_moment(double h_over_dx, bool sliding) {
   return mean / offsets;
 }
 
+double lattice_number_density(double h_over_dx) {
+  const QuinticKernel w(h_over_dx); // lengths in units of dx
+  const int n = static_cast<int>(std::ceil(w.cutoff()));
+  double density = 0.0;
+  for (int i = -n; i <= n; ++i)
+    for (int j = -n; j <= n; ++j)
+      for (int k = -n; k <= n; ++k) {
+        const double r = std::sqrt(double(i * i + j * j + k * k));
+        if (r < w.cutoff())
+          density += w.value(r);
+      }
+  return density;
+}
+
 DerivedQuantities derive(const SimulationParams& p) {
   DerivedQuantities q;
   const auto& f = p.fluid;
@@ -45,6 +59,7 @@ DerivedQuantities derive(const SimulationParams& p) {
   q.h = f.h_over_dx * f.dx;
   q.r_cut = 3.0 * q.h;
   q.mass = f.rho0 * f.dx * f.dx * f.dx;
+  q.rest_density = f.rho0 * lattice_number_density(f.h_over_dx);
   q.nx = static_cast<int>(std::lround(p.box.lx / f.dx));
   q.ny = static_cast<int>(std::lround(p.box.ly / f.dx));
   q.nz = static_cast<int>(std::lround(p.box.lz / f.dx));

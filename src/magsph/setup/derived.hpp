@@ -20,9 +20,12 @@ struct TimeStepBounds {
 };
 
 struct DerivedQuantities {
-  double h = 0.0;                  ///< smoothing length [L]
-  double r_cut = 0.0;              ///< kernel support 3h [L]
-  double mass = 0.0;               ///< particle mass rho0 dx^3 [M]
+  double h = 0.0;     ///< smoothing length [L]
+  double r_cut = 0.0; ///< kernel support 3h [L]
+  double mass = 0.0;  ///< particle mass rho0 dx^3 [M]
+  /// Summed density of the simple cubic lattice, m sum_lattice W (rho0 to 2e-5 at h = dx)
+  /// [M L^-3]: the fluid at rest, whose pressure is the background pressure.
+  double rest_density = 0.0;
   double wall_speed = 0.0;         ///< U = gamma_dot Lz / 2 [L T^-1]
   double poiseuille_max = 0.0;     ///< |g| Lz^2 / (8 nu) for a body force between walls [L T^-1]
   double reference_velocity = 0.0; ///< the velocity scale that sets the c_s default
@@ -53,6 +56,9 @@ struct DerivedQuantities {
 /// Derives everything from \p p. Throws SetupError for combinations the config validation
 /// cannot see on its own (for instance no velocity scale for the sound speed).
 DerivedQuantities derive(const SimulationParams& p);
+
+/// Sum of the kernel over a simple cubic lattice with h = h_over_dx dx, in units of dx^-3.
+double lattice_number_density(double h_over_dx);
 
 /// Number of wall layers: enough that every boundary particle within r_cut of the fluid has a
 /// full kernel support of boundary particles (2 r_cut thick).

@@ -71,6 +71,10 @@ void SphFluid::compute_forces(const VerletList& list, std::span<const BodyGeomet
   const double inv_m = 1.0 / params_.mass;
   const double max_ratio = params_.no_slip_max_ratio;
   const bool rigid = params_.no_slip_rigid;
+  // Background pressure between bodies: where two bodies come within the cut-off, each one's
+  // boundary particles take the place of fluid that would push the other at p(rho0).
+  const double p_background = params_.body_background_pressure;
+  const bool between_bodies = p_background != 0.0;
   for (std::size_t i = 0; i < n; ++i)
     a[i] = Vec3{};
 
@@ -110,8 +114,16 @@ void SphFluid::compute_forces(const VerletList& list, std::span<const BodyGeomet
         if (r2 >= rc2 || r2 == 0.0)
           continue;
         const bool fluid_j = kind[j] == Kind::Fluid;
-        if (!fluid_i && !fluid_j)
+        if (!fluid_i && !fluid_j) {
+          if (!between_bodies || surface[i] == surface[j])
+            continue;
+          const double r = std::sqrt(r2);
+          const Vec3 f =
+              rij * (-p_background * (inv_di2 + inv_d2[j]) * kernel_.derivative(r) / r * inv_m);
+          fi += f;
+          out[j] -= f;
           continue;
+        }
         const Vec3 vij = fluid_i && fluid_j ? vi - v[j] : relative_velocity(i, j);
         const double r = std::sqrt(r2);
         const double inv_r = 1.0 / r;

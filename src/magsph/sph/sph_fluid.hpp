@@ -27,6 +27,10 @@ struct SphFluidParams {
   /// Extrapolate the fluid's deviation from the body's rigid motion (exact for rotation), not
   /// its velocity relative to the nearest surface point (docs/MODEL.md, "Rotating bodies").
   bool no_slip_rigid = true;
+  /// Pressure [M L^-1 T^-2] with which boundary particles of different surfaces push each
+  /// other: the fluid's pressure at rest, which they keep out of the gap between two bodies;
+  /// 0 switches it off (docs/MODEL.md, "Background pressure between bodies").
+  double body_background_pressure = 0.0;
 };
 
 class SphFluid {
