@@ -4,8 +4,13 @@
 
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <optional>
 #include <set>
 #include <vector>
+
+#include "magsph/core/error.hpp"
+#include "magsph/setup/chain_placement.hpp"
 
 namespace magsph::detail {
 namespace {
@@ -32,6 +37,52 @@ struct Origin {
 
 double min_image(double d, double l, bool periodic) {
   return periodic ? d - l * std::nearbyint(d / l) : d;
+}
+
+/// [beads.random_chains]: chains at random places and orientations from a seed, expanded into
+/// beads with chain ids after those of the [[beads.chain]] tables.
+void add_random_chains(Section& s, SimulationParams& p, int first_chain,
+                       std::vector<Origin>& origins) {
+  RandomChainsSpec spec;
+  spec.chains = s.get("count", spec.chains, in_range(1, 100000));
+  spec.beads = s.get("beads", spec.beads, in_range(1, 100000));
+  spec.spacing = s.get("spacing", spec.spacing, positive());
+  spec.radius = s.get("radius", spec.radius, at_least(p.fluid.dx));
+  spec.seed = static_cast<std::uint64_t>(s.get("seed", std::int64_t{1}, non_negative()));
+  spec.clearance = s.get("clearance", spec.clearance, non_negative());
+  using O = RandomChainsSpec::Orientation;
+  spec.orientation = s.one_of("orientation", spec.orientation,
+                              {{"xz", O::PlaneXZ},
+                               {"xy", O::PlaneXY},
+                               {"yz", O::PlaneYZ},
+                               {"x", O::AlongX},
+                               {"any", O::Any}});
+  spec.rigid = s.get("rigid", spec.rigid);
+  s.reject_unknown_keys();
+  for (const char* key : {"count", "beads", "spacing", "radius", "seed", "clearance"})
+    if (s.failed(key))
+      return;
+  std::vector<ChainSpec> chains;
+  try {
+    chains = place_random_chains(spec, p.box);
+  } catch (const SetupError& e) {
+    s.issue("count", e.what());
+    return;
+  }
+  for (std::size_t k = 0; k < chains.size(); ++k) {
+    const ChainSpec& c = chains[k];
+    const int id = kChainGroupBase + first_chain + static_cast<int>(k);
+    const std::vector<Vec3> centres = chain_bead_centres(c);
+    for (int i = 0; i < c.count; ++i) {
+      BeadSpec b;
+      b.center = centres[i];
+      b.radius = c.radius;
+      b.rigid_group = c.rigid ? id : -1;
+      b.chain = id;
+      p.beads.beads.push_back(b);
+      origins.push_back({&s, fmt::format("{} chain {} bead {}", s.path(), k, i), true});
+    }
+  }
 }
 
 } // namespace
@@ -81,10 +132,11 @@ void read_beads(Section& root, SimulationParams& p) {
       s.issue("direction", "must not be the zero vector");
       continue;
     }
-    const Vec3 e = c.direction * (1.0 / len);
+    c.direction = c.direction * (1.0 / len);
+    const std::vector<Vec3> centres = chain_bead_centres(c);
     for (int i = 0; i < c.count; ++i) {
       BeadSpec b;
-      b.center = c.center + e * ((i - 0.5 * (c.count - 1)) * c.spacing);
+      b.center = centres[i];
       b.radius = c.radius;
       b.motion = c.motion;
       b.rigid_group = c.rigid ? kChainGroupBase + static_cast<int>(k) : -1;
@@ -93,6 +145,11 @@ void read_beads(Section& root, SimulationParams& p) {
       origins.push_back({&s, fmt::format("{} bead {}", s.path(), i),
                          !s.failed("center") && !s.failed("radius") && !s.failed("spacing")});
     }
+  }
+  std::optional<Section> random;
+  if (beads.has("random_chains")) {
+    random = beads.section("random_chains");
+    add_random_chains(*random, p, static_cast<int>(chains.size()), origins);
   }
   beads.reject_unknown_keys();
 

@@ -5,6 +5,7 @@
 
 #include "magsph/config/config_loader.hpp"
 #include "magsph/core/error.hpp"
+#include "support/config_issues.hpp"
 
 namespace magsph {
 namespace {
@@ -150,6 +151,68 @@ motion = "fixed"
 )");
   EXPECT_NE(issue.find("every bead of rigid_group 1 needs the same motion"), std::string::npos)
       << issue;
+}
+
+TEST(BeadsConfig, RandomChainsExpandIntoChainsOfBeadsFromTheSeed) {
+  const std::string box = R"([box]
+kind = "walls"
+lx = 30.0
+ly = 30.0
+lz = 10.0
+[fluid]
+dx = 0.5
+[flow]
+shear_rate = 0.1
+)";
+  const std::string chains = R"(
+[beads.random_chains]
+count = 3
+beads = 3
+seed = 11
+orientation = "xz"
+)";
+  const SimulationParams p = parse_config(box + chains, "beads.toml");
+  ASSERT_EQ(p.beads.beads.size(), 9u);
+  EXPECT_EQ(p.beads.beads[0].chain, p.beads.beads[2].chain);
+  EXPECT_NE(p.beads.beads[2].chain, p.beads.beads[3].chain);
+  EXPECT_NE(p.beads.beads[3].chain, p.beads.beads[6].chain);
+  // The resolved configuration lists the placed beads: the run can be repeated without it.
+  const SimulationParams q = parse_config(to_toml(p), "resolved.toml");
+  ASSERT_EQ(q.beads.beads.size(), 9u);
+  EXPECT_EQ(q.beads.beads[4].center.x, p.beads.beads[4].center.x);
+  EXPECT_EQ(q.beads.beads[4].chain, p.beads.beads[4].chain);
+}
+
+TEST(BeadsConfig, RandomChainsThatCannotFitOrBadKeysAreReportedAtTheirTable) {
+  const auto issues = testing_support::config_issues([] {
+    (void)parse_config(std::string(kBox) + R"(
+[beads.random_chains]
+count = 2
+orientation = "diagonal"
+colour = 3
+)",
+                       "beads.toml");
+  });
+  // All at once, in file order: 7-bead chains (14a) in a 6a cube, the bad value, the
+  // unknown key.
+  ASSERT_EQ(issues.size(), 3u);
+  EXPECT_NE(issues[0].find("beads.toml:12:9: beads.random_chains.count: cannot place chain 1 "
+                           "of 2 (7 beads, spacing 2.004, clearance 1a) in the 6 x 6 x 6 box"),
+            std::string::npos)
+      << issues[0];
+  EXPECT_NE(issues[1].find("beads.random_chains.orientation: must be one of"), std::string::npos)
+      << issues[1];
+  EXPECT_NE(issues[2].find("beads.random_chains.colour: unknown key"), std::string::npos)
+      << issues[2];
+  const std::string crowded = first_issue(R"(
+[beads.random_chains]
+count = 20
+beads = 2
+)");
+  // Twenty 2-bead chains with 1a clearance in a 6a cube with walls: some do not fit.
+  EXPECT_NE(crowded.find("beads.toml:12:9: beads.random_chains.count: cannot place chain"),
+            std::string::npos)
+      << crowded;
 }
 
 } // namespace

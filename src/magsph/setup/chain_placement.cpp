@@ -1,0 +1,119 @@
+#include "magsph/setup/chain_placement.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <numbers>
+#include <random>
+
+#include "magsph/core/error.hpp"
+
+namespace magsph {
+namespace {
+
+/// Uniform in [0, 1) from the top 53 bits (std::uniform_real_distribution is not specified
+/// bit for bit).
+double uniform(std::mt19937_64& rng) {
+  return static_cast<double>(rng() >> 11) * 0x1.0p-53;
+}
+
+Vec3 random_direction(RandomChainsSpec::Orientation o, std::mt19937_64& rng) {
+  using O = RandomChainsSpec::Orientation;
+  const double psi = std::numbers::pi * uniform(rng); // a chain is headless: [0, pi) suffices
+  switch (o) {
+  case O::AlongX:
+    return {1.0, 0.0, 0.0};
+  case O::PlaneXZ:
+    return {std::cos(psi), 0.0, std::sin(psi)};
+  case O::PlaneXY:
+    return {std::cos(psi), std::sin(psi), 0.0};
+  case O::PlaneYZ:
+    return {0.0, std::cos(psi), std::sin(psi)};
+  case O::Any:
+    break;
+  }
+  const double z = 2.0 * uniform(rng) - 1.0, phi = 2.0 * std::numbers::pi * uniform(rng);
+  const double r = std::sqrt(std::max(0.0, 1.0 - z * z));
+  return {r * std::cos(phi), r * std::sin(phi), z};
+}
+
+struct Geometry {
+  Vec3 l;
+  bool walls;
+  double separation(const Vec3& a, const Vec3& b, int k) const {
+    const double d = a[k] - b[k];
+    return k == 2 && walls ? d : d - l[k] * std::nearbyint(d / l[k]);
+  }
+  double distance(const Vec3& a, const Vec3& b) const {
+    double d2 = 0.0;
+    for (int k = 0; k < 3; ++k) {
+      const double d = separation(a, b, k);
+      d2 += d * d;
+    }
+    return std::sqrt(d2);
+  }
+};
+
+bool fits(const std::vector<Vec3>& chain, const std::vector<Vec3>& placed, const Geometry& g,
+          double a, double clearance) {
+  const double contact = 2.0 * a + clearance;
+  for (const Vec3& b : chain) {
+    if (g.walls && (b.z - a < clearance || b.z + a > g.l.z - clearance))
+      return false;
+    for (const Vec3& other : placed)
+      if (g.distance(b, other) < contact)
+        return false;
+  }
+  // Its own periodic images: a pair whose nearest image is nearer than the pair itself.
+  for (std::size_t i = 0; i < chain.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j) {
+      const double image = g.distance(chain[i], chain[j]);
+      if (image < norm(chain[i] - chain[j]) - 1e-9 * a && image < contact)
+        return false;
+    }
+  return true;
+}
+
+} // namespace
+
+std::vector<Vec3> chain_bead_centres(const ChainSpec& c) {
+  std::vector<Vec3> out;
+  for (int i = 0; i < c.count; ++i)
+    out.push_back(c.center + c.direction * ((i - 0.5 * (c.count - 1)) * c.spacing));
+  return out;
+}
+
+std::vector<ChainSpec> place_random_chains(const RandomChainsSpec& spec, const BoxParams& box) {
+  const Geometry g{{box.lx, box.ly, box.lz}, box.kind == BoxParams::Kind::Walls};
+  const double a = spec.radius, clearance = spec.clearance * spec.radius;
+  std::mt19937_64 rng(spec.seed);
+  std::vector<ChainSpec> chains;
+  std::vector<Vec3> placed;
+  for (int k = 0; k < spec.chains; ++k) {
+    bool done = false;
+    for (int attempt = 0; attempt < spec.max_attempts && !done; ++attempt) {
+      ChainSpec c;
+      c.count = spec.beads;
+      c.spacing = spec.spacing;
+      c.radius = spec.radius;
+      c.rigid = spec.rigid;
+      c.center = {uniform(rng) * g.l.x, uniform(rng) * g.l.y, uniform(rng) * g.l.z};
+      c.direction = random_direction(spec.orientation, rng);
+      std::vector<Vec3> beads = chain_bead_centres(c);
+      if (!fits(beads, placed, g, a, clearance))
+        continue;
+      placed.insert(placed.end(), beads.begin(), beads.end());
+      chains.push_back(c);
+      done = true;
+    }
+    if (!done)
+      throw SetupError(fmt::format("cannot place chain {} of {} ({} beads, spacing {:.6g}, "
+                                   "clearance {:.6g}a) in the {:.6g} x {:.6g} x {:.6g} box: "
+                                   "{} random tries failed",
+                                   k + 1, spec.chains, spec.beads, spec.spacing, spec.clearance,
+                                   box.lx, box.ly, box.lz, spec.max_attempts));
+  }
+  return chains;
+}
+
+} // namespace magsph

@@ -1,0 +1,116 @@
+// Random chain placement (paper §IV E): no chain within the clearance of another, of its own
+// images or of a wall; reproducible from the seed; a clear error when they cannot fit.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "magsph/core/error.hpp"
+#include "magsph/setup/chain_placement.hpp"
+
+namespace magsph {
+namespace {
+
+BoxParams walls_box(double lx, double ly, double lz) {
+  BoxParams b;
+  b.kind = BoxParams::Kind::Walls;
+  b.lx = lx, b.ly = ly, b.lz = lz;
+  return b;
+}
+
+double periodic_distance(Vec3 a, Vec3 b, const BoxParams& box) {
+  Vec3 d = a - b;
+  d.x -= box.lx * std::nearbyint(d.x / box.lx);
+  d.y -= box.ly * std::nearbyint(d.y / box.ly);
+  return norm(d);
+}
+
+TEST(ChainPlacement, SixteenChainsKeepTheirClearanceFromEachOtherAndTheWalls) {
+  // The paper's Table II set-up at its largest, 16 seven-bead chains in 100 x 100 x 25.
+  const BoxParams box = walls_box(100.0, 100.0, 25.0);
+  RandomChainsSpec spec;
+  spec.chains = 16;
+  spec.seed = 7;
+  spec.clearance = 1.0;
+  const std::vector<ChainSpec> chains = place_random_chains(spec, box);
+  ASSERT_EQ(chains.size(), 16u);
+  double closest = 1e300, lowest = 1e300, highest = -1e300;
+  for (std::size_t i = 0; i < chains.size(); ++i) {
+    EXPECT_NEAR(norm(chains[i].direction), 1.0, 1e-12);
+    EXPECT_EQ(chains[i].direction.y, 0.0); // in the xz plane by default
+    for (const Vec3& b : chain_bead_centres(chains[i])) {
+      lowest = std::min(lowest, b.z - 1.0);
+      highest = std::max(highest, b.z + 1.0);
+      for (std::size_t j = 0; j < i; ++j)
+        for (const Vec3& c : chain_bead_centres(chains[j]))
+          closest = std::min(closest, periodic_distance(b, c, box));
+    }
+  }
+  EXPECT_GE(closest, 2.0 + 1.0);
+  EXPECT_GE(lowest, 1.0);
+  EXPECT_LE(highest, 25.0 - 1.0);
+}
+
+TEST(ChainPlacement, TheSameSeedGivesTheSameChainsAndAnotherSeedOthers) {
+  const BoxParams box = walls_box(50.0, 50.0, 25.0);
+  RandomChainsSpec spec;
+  spec.chains = 4;
+  spec.seed = 3;
+  const auto a = place_random_chains(spec, box), b = place_random_chains(spec, box);
+  spec.seed = 4;
+  const auto c = place_random_chains(spec, box);
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    EXPECT_EQ(a[k].center.x, b[k].center.x);
+    EXPECT_EQ(a[k].direction.z, b[k].direction.z);
+  }
+  EXPECT_NE(a[0].center.x, c[0].center.x);
+}
+
+TEST(ChainPlacement, AChainLongerThanThePeriodicBoxIsRefused) {
+  // 7 beads along x span 14a: in a box 12a long in x a chain touches its own images.
+  RandomChainsSpec spec;
+  spec.orientation = RandomChainsSpec::Orientation::AlongX;
+  spec.max_attempts = 200;
+  try {
+    (void)place_random_chains(spec, walls_box(12.0, 12.0, 8.0));
+    ADD_FAILURE() << "no SetupError";
+  } catch (const SetupError& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot place chain 1 of 1"), std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(ChainPlacement, TooManyChainsForTheBoxIsAClearError) {
+  RandomChainsSpec spec;
+  spec.chains = 40;
+  spec.max_attempts = 2000;
+  try {
+    (void)place_random_chains(spec, walls_box(25.0, 25.0, 25.0));
+    ADD_FAILURE() << "no SetupError";
+  } catch (const SetupError& e) {
+    EXPECT_NE(std::string(e.what()).find("of 40 (7 beads, spacing 2.004, clearance 1a) in the "
+                                         "25 x 25 x 25 box"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(ChainPlacement, OrientationsFollowTheRequestedPlane) {
+  const BoxParams box = walls_box(60.0, 60.0, 25.0);
+  RandomChainsSpec spec;
+  spec.chains = 6;
+  spec.beads = 3;
+  spec.orientation = RandomChainsSpec::Orientation::PlaneXY;
+  for (const ChainSpec& c : place_random_chains(spec, box))
+    EXPECT_EQ(c.direction.z, 0.0);
+  spec.orientation = RandomChainsSpec::Orientation::Any;
+  bool off_plane = false;
+  for (const ChainSpec& c : place_random_chains(spec, box)) {
+    EXPECT_NEAR(norm(c.direction), 1.0, 1e-12);
+    off_plane = off_plane || (std::abs(c.direction.y) > 1e-3 && std::abs(c.direction.z) > 1e-3);
+  }
+  EXPECT_TRUE(off_plane);
+}
+
+} // namespace
+} // namespace magsph
