@@ -457,6 +457,11 @@ TEST(CloseRange, SqueezedPairFollowsTheTwoSphereResistance) {
   const ApproachResult r =
       compare_approach(samples, "squeeze", gaps, 1.0, squeeze_resistance, lubrication);
   check_ratios(r.by_default, {0.05}, {0.5, 0.7}, "squeeze, default s_c = 0.5a");
+  // With the lubrication cut off where the SPH stops resolving the gap, s_c = dx, the issue's
+  // 15% holds at every gap from 0.05a to 0.5a (measured 0.92-1.08; docs/VALIDATION.md, open
+  // item A: the paper's s_c = 0.5a counts the flow between dx and 0.5a twice).
+  for (const Comparison& c : r.by_resolution)
+    EXPECT_NEAR(c.ratio, 1.0, 0.15) << "squeeze, s_c = dx, gap " << c.gap;
   // No jump across the default cut-off: the ratio just inside and just outside s_c.
   const double below = sph_near(samples, 0.48, 0.01) + lubrication(0.48, kDefaultCutoff);
   const double above = sph_near(samples, 0.52, 0.01);
