@@ -22,3 +22,7 @@ target_compile_definitions(magsph_physics_tests PRIVATE MAGSPH_CLI_PATH="$<TARGE
 add_dependencies(magsph_physics_tests magsph)
 gtest_discover_tests(magsph_physics_tests PROPERTIES LABELS physics TIMEOUT 600
                      DISCOVERY_TIMEOUT 60)
+
+# The plot scripts (scripts/*.py) on fabricated runs with known answers.
+add_test(NAME PlotScripts COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_plot_scripts.py)
+set_tests_properties(PlotScripts PROPERTIES LABELS unit TIMEOUT 300)

@@ -1,0 +1,99 @@
+"""Reading magsph's outputs for the plot scripts: the CSV files (series.csv, chains.csv,
+summary.csv: a header row whose names carry their unit in brackets ("time[T]"), then rows of
+numbers, or text in a sweep summary) and a run's config.resolved.toml."""
+import csv
+import math
+import os
+import sys
+
+
+def fail(message):
+    """Stops the script with a one-line message naming it."""
+    sys.exit(f"{os.path.basename(sys.argv[0])}: {message}")
+
+
+def read_table(path):
+    """Columns of a CSV file as a dict: bare name (unit dropped) -> list of floats, or of
+    strings where a column is not numeric. A last row cut short (a run still writing, or
+    killed) is left out."""
+    if not os.path.exists(path):
+        fail(f"no {path}")
+    with open(path, newline="") as f:
+        text = f.read()
+    if len(text.splitlines()) > 1 and not text.endswith("\n"):
+        text = text[:text.rfind("\n") + 1]
+    rows = [r for r in csv.reader(text.splitlines()) if r]
+    if not rows:
+        fail(f"{path} is empty")
+    names = [h.split("[")[0] for h in rows[0]]
+    table = {}
+    for k, name in enumerate(names):
+        values = [r[k] if k < len(r) else "" for r in rows[1:]]
+        try:
+            table[name] = [float(v) for v in values]
+        except ValueError:
+            table[name] = values
+    return table
+
+
+def columns(table, path, *names):
+    """The named numeric columns of a table read from path; stops when one is missing."""
+    for name in names:
+        if name not in table:
+            fail(f"{path} has no column {name!r}")
+        if table[name] and not isinstance(table[name][0], float):
+            fail(f"{path}: column {name!r} is not numeric")
+    return [table[name] for name in names]
+
+
+def read_config(run_dir):
+    """A run's config.resolved.toml as a dict (tomllib, Python >= 3.11)."""
+    path = os.path.join(run_dir, "config.resolved.toml")
+    if not os.path.exists(path):
+        fail(f"no {path}")
+    try:
+        import tomllib
+    except ImportError:
+        fail("reading config.resolved.toml needs Python >= 3.11 (tomllib)")
+    with open(path, "rb") as f:
+        try:
+            return tomllib.load(f)
+        except tomllib.TOMLDecodeError as e:
+            fail(f"{path}: {e}")
+
+
+def config_value(config, key, run_dir=""):
+    """The value of a dotted key ("flow.shear_rate") of a resolved config; stops if absent."""
+    value = config
+    for part in key.split("."):
+        if not isinstance(value, dict) or part not in value:
+            fail(f"no {key} in {os.path.join(run_dir, 'config.resolved.toml')}")
+        value = value[part]
+    return value
+
+
+def whole_periods(t_first, t_last, period, n):
+    """(start, end, n) of the last n whole field periods [k P, (k + n) P] inside the series
+    (fewer, with a message, when the series is shorter; None when not one fits)."""
+    end = math.floor(t_last / period + 1e-9) * period
+    have = math.floor((end - t_first) / period + 1e-9)
+    if have < 1:
+        print(f"note: fewer than one whole field period in t = [{t_first:g}, {t_last:g}]; "
+              "showing everything")
+        return None
+    if have < n:
+        print(f"note: only {have} whole field periods in t = [{t_first:g}, {t_last:g}]")
+        n = have
+    return end - n * period, end, n
+
+
+def save(fig, output, default):
+    """Saves a figure as PNG and PDF (the extension of output picks the first)."""
+    path = output or default
+    root, ext = os.path.splitext(path)
+    if os.path.dirname(path):
+        os.makedirs(os.path.dirname(path), exist_ok=True)
+    fig.savefig(path, dpi=150, bbox_inches="tight")
+    other = root + (".pdf" if ext.lower() != ".pdf" else ".png")
+    fig.savefig(other, dpi=150, bbox_inches="tight")
+    print(f"wrote {path} and {other}")

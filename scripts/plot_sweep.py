@@ -1,0 +1,196 @@
+#!/usr/bin/python3
+"""The paper's Figs. 2, 11, 13 and 16 (and Table II) from a magsph sweep's summary.csv: the
+time-averaged eta/eta0 with its error bar against a swept parameter (gamma_dot/omega_H by
+default), one curve per value of a second column (the field's sense by default). Broken chains
+are drawn open. --x takes a summary column, a dotted key of the runs' config.resolved.toml, or
+one computed from each run's config: phi (solid volume fraction sum 4/3 pi a^3 / (Lx Ly Lz),
+Fig. 13), mason (Mn = 6 pi eta0 a^2 gamma_dot / F0, Fig. 11), chains (number of chains, Fig. 16).
+--realisations combines the rows of one x (and one --by group) into the mean and the sample
+standard deviation of their eta/eta0 (Table II, Fig. 16). --martin-anderson fits the Mason-number
+line eta/eta0 - 1 = c / Mn of Martin & Anderson; --phi draws the paper's eta/eta0 = 1 + Mn*/Mn,
+Mn* = (1/5)(3/2)^(5/2) phi (Fig. 11; --phi auto: the runs' mean phi).
+
+  /usr/bin/python3 scripts/plot_sweep.py SWEEP_DIR                     # Fig. 2
+  /usr/bin/python3 scripts/plot_sweep.py SWEEP_DIR --x mason --log --martin-anderson --phi auto
+  /usr/bin/python3 scripts/plot_sweep.py SWEEP_DIR --x phi             # Fig. 13
+  /usr/bin/python3 scripts/plot_sweep.py SWEEP_DIR --x chains --realisations   # Fig. 16"""
+import argparse
+import math
+import os
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+from magsph_csv import config_value, fail, read_config, read_table, save  # noqa: E402
+
+COMPUTED = ("phi", "mason", "chains")
+XLABELS = {"magnetics.groups.ratio": r"$\dot\gamma/\omega_H$", "phi": r"$\phi$",
+           "mason": "Mn", "chains": r"$N_{chains}$"}
+MN_STAR = 0.2 * 1.5 ** 2.5  # Mn* / phi (Martin & Anderson 1996, eqs. 13-14)
+
+
+def number(v):
+    """A summary field as a float; nan when empty or not a number."""
+    try:
+        return float(v)
+    except (TypeError, ValueError):
+        return math.nan
+
+
+def from_config(run_dir, key):
+    """--x of one run, from its config.resolved.toml: phi, mason, chains or a dotted key."""
+    c = read_config(run_dir)
+    beads = c.get("beads", {}).get("bead", [])
+    if key == "phi":
+        volume = math.prod(float(config_value(c, f"box.{k}", run_dir)) for k in ("lx", "ly", "lz"))
+        return sum(4 / 3 * math.pi * float(b.get("radius", 1.0)) ** 3 for b in beads) / volume
+    if key == "mason":
+        if not beads:
+            fail(f"{run_dir}: no beads, no Mason number")
+        f0 = float(config_value(c, "magnetics.f0", run_dir))
+        if f0 <= 0:
+            fail(f"{run_dir}: magnetics.f0 = {f0}: no Mason number")
+        eta0, gd = (float(config_value(c, k, run_dir)) for k in ("fluid.eta0", "flow.shear_rate"))
+        return 6 * math.pi * eta0 * float(beads[0].get("radius", 1.0)) ** 2 * gd / f0
+    if key == "chains":
+        return float(len({b["chain"] for b in beads if "chain" in b}))
+    value = c
+    for part in key.split("."):
+        if not isinstance(value, dict) or part not in value:
+            fail(f"--x {key}: no such column in summary.csv, nor key in {run_dir}/config.resolved.toml")
+        value = value[part]
+    value = number(value)
+    if math.isnan(value):
+        fail(f"{run_dir}: {key} is not a number")
+    return value
+
+
+def rows_of(s, args):
+    """(x, group, eta, error, broken, name) of every row with an average, x from the summary
+    column or the run's config."""
+    out = []
+    for k, name in enumerate(s["name"]):
+        eta = number(s["eta_over_eta0_mean"][k])
+        if math.isnan(eta):
+            continue
+        x = number(s[args.x][k]) if args.x in s else from_config(os.path.join(args.sweep_dir, name), args.x)
+        if math.isnan(x):
+            fail(f"summary.csv: {args.x} of {name} is not a number")
+        group = s[args.by][k] if args.by in s else None
+        out.append((x, group, eta, number(s["eta_over_eta0_error"][k]),
+                    int(number(s["broken"][k]) == 1), name))
+    if not out:
+        fail(f"no row of {args.sweep_dir}/summary.csv has an eta/eta0 average yet")
+    return out
+
+
+def realisations(points):
+    """One (x, mean, sample std, n, broken count) per x of points (x, eta, broken)."""
+    out = []
+    for x in sorted(set(p[0] for p in points)):
+        etas = [p[1] for p in points if p[0] == x]
+        n = len(etas)
+        mean = sum(etas) / n
+        std = math.sqrt(sum((e - mean) ** 2 for e in etas) / (n - 1)) if n > 1 else math.nan
+        out.append((x, mean, std, n, sum(p[2] for p in points if p[0] == x)))
+    return out
+
+
+def draw_points(ax, x, y, e, broken, g):
+    """Error bars, with the broken ones open."""
+    line = ax.errorbar(x, y, yerr=e, marker="o", ms=4, capsize=3, lw=1, label=g)
+    ox = [xi for xi, b in zip(x, broken) if b]
+    if ox:
+        ax.plot(ox, [yi for yi, b in zip(y, broken) if b], "o", ms=8, mfc="white",
+                color=line[0].get_color(), label=f"{g}: chain broke" if g else "chain broke")
+
+
+def martin_anderson(ax, x, y, g):
+    """The fitted line 1 + c/x through the points with eta/eta0 > 1 (log-log mean of c)."""
+    pts = [(xi, yi - 1) for xi, yi in zip(x, y) if yi > 1 and xi > 0]
+    if len(pts) >= 2:
+        c = math.exp(sum(math.log(yi * xi) for xi, yi in pts) / len(pts))
+        xs = sorted(xi for xi, _ in pts)
+        ax.plot(xs, [1 + c / xi for xi in xs], "k--", lw=0.8, label=rf"{g or ''} fit: $1 + {c:.3g}/Mn$")
+        print(f"{g or ''} fit: eta/eta0 = 1 + {c:.4g} / x")
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("sweep_dir", help="a sweep directory (holds summary.csv)")
+    ap.add_argument("--x", default="magnetics.groups.ratio",
+                    help="abscissa: a column, phi, mason, chains, or a dotted config key")
+    ap.add_argument("--by", default="magnetics.sense",
+                    help="column that separates the curves (a name that is no column: one curve)")
+    ap.add_argument("--xlabel", help="abscissa label (default: from --x)")
+    ap.add_argument("--log", action="store_true", help="log-log axes")
+    ap.add_argument("--realisations", action="store_true",
+                    help="mean and sample standard deviation over the rows of one x")
+    ap.add_argument("--martin-anderson", action="store_true", help="fit eta/eta0 - 1 = c / x")
+    ap.add_argument("--phi", help="draw eta/eta0 = 1 + Mn*/x with Mn* = (1/5)(3/2)^(5/2) PHI "
+                    "('auto': the runs' mean phi)")
+    ap.add_argument("--output", help="image (PNG or PDF; both are written); default SWEEP_DIR/sweep.png")
+    args = ap.parse_args()
+
+    if args.phi and args.phi != "auto" and not number(args.phi) > 0:
+        fail(f"--phi {args.phi}: needs a positive volume fraction or 'auto'")
+    path = os.path.join(args.sweep_dir, "summary.csv")
+    s = read_table(path)
+    for col in ("name", "eta_over_eta0_mean", "eta_over_eta0_error", "broken"):
+        if col not in s:
+            fail(f"{path} has no column {col!r}")
+    rows = rows_of(s, args)
+    groups = sorted(set(r[1] for r in rows), key=str)
+    fig, ax = plt.subplots(figsize=(6, 4))
+    by = args.by if groups != [None] else ""
+    w = max(10, len(by))
+    if args.realisations:
+        print(f"{args.x:>24} {by:>{w}} {'N':>3} {'eta/eta0':>9} {'sigma_eta':>9} broken")
+    else:
+        print(f"{args.x:>24} {by:>{w}} {'eta/eta0':>9} {'error':>7} broken")
+    all_x = []
+    for g in groups:
+        pts = sorted((r[0], r[2], r[3], r[4]) for r in rows if r[1] == g)
+        if args.realisations:
+            table = realisations([(p[0], p[1], p[3]) for p in pts])
+            for x, mean, std, n, nb in table:
+                sd = f"{std:.4f}" if n > 1 else "-"
+                print(f"{x:>24.6g} {g or '':>{w}} {n:>3} {mean:>9.4f} {sd:>9} {nb}")
+            x, y = [t[0] for t in table], [t[1] for t in table]
+            e, broken = [t[2] if t[3] > 1 else 0.0 for t in table], [t[4] > 0 for t in table]
+        else:
+            for p in pts:
+                print(f"{p[0]:>24.6g} {g or '':>{w}} {p[1]:>9.4f} {p[2]:>7.4f} {p[3]}")
+            x, y, e, broken = ([p[i] for p in pts] for i in range(4))
+            e = [0.0 if math.isnan(v) else v for v in e]
+        draw_points(ax, x, y, e, broken, g)
+        all_x += x
+        if args.martin_anderson:
+            martin_anderson(ax, x, y, g)
+    if args.phi:
+        phis = [from_config(os.path.join(args.sweep_dir, r[5]), "phi") for r in rows]
+        phi = sum(phis) / len(phis) if args.phi == "auto" else number(args.phi)
+        if args.phi == "auto" and max(phis) - min(phis) > 1e-3 * phi:
+            print(f"note: the runs' phi ranges over [{min(phis):.4g}, {max(phis):.4g}]; using the mean")
+        if not any(v > 0 for v in all_x):
+            fail("--phi: the line 1 + Mn*/x needs positive x")
+        lo, hi = min(v for v in all_x if v > 0), max(all_x)
+        xs = [lo * (hi / lo) ** (i / 99) for i in range(100)]
+        ax.plot(xs, [1 + MN_STAR * phi / v for v in xs], "k-", lw=0.8,
+                label=rf"$1 + Mn^*/Mn$, $Mn^* = {MN_STAR * phi:.3g}$")
+        print(f"Martin & Anderson: phi = {phi:.4g}, Mn* = {MN_STAR * phi:.4g}")
+    ax.axhline(1.0, color="0.6", lw=0.6)
+    if args.log:
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+    ax.set_xlabel(args.xlabel or XLABELS.get(args.x, args.x))
+    ax.set_ylabel(r"$\langle\eta\rangle/\eta_0$")
+    if groups != [None] or args.martin_anderson or args.phi:
+        ax.legend(fontsize=8)
+    save(fig, args.output, os.path.join(args.sweep_dir, "sweep.png"))
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,95 @@
+#!/usr/bin/python3
+"""The plot scripts on fabricated run and sweep directories whose answers are known: a period
+average of eta(t) = 0.9 + 0.3 cos(2 omega t) over whole field periods is 0.9, a volume
+fraction of 3 unit beads in a 10 x 5 x 10 box is 4 pi / 500, a Mason number is
+6 pi eta0 a^2 gamma_dot / F0, and realisations combine into their mean and sample standard
+deviation. Run by ctest (label unit); exits non-zero on the first failure."""
+import math
+import os
+import subprocess
+import sys
+import tempfile
+
+SCRIPTS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts")
+OMEGA, SHEAR, F0, ETA0 = 0.004, 0.002, 4.0, 0.5
+
+
+def write_run(d, ly=5.0, chains=1, mean=0.9):
+    os.makedirs(d)
+    beads = "".join(f"\n[[beads.bead]]\ncenter = [{3.0 + 2.004 * b}, {ly / 2}, {3.0 + 3 * c}]\n"
+                    f"radius = 1.0\nchain = {c}\n" for c in range(chains) for b in range(3))
+    with open(os.path.join(d, "config.resolved.toml"), "w") as f:
+        f.write(f"[box]\nkind = \"walls\"\nlx = 10.0\nly = {ly}\nlz = 10.0\n[fluid]\neta0 = {ETA0}\n"
+                f"[flow]\nshear_rate = {SHEAR}\n[magnetics]\nfield = \"rotating\"\nf0 = {F0}\n"
+                f"omega = {OMEGA}\n{beads}")
+    period = 2 * math.pi / OMEGA
+    n = 4 * 400
+    with open(os.path.join(d, "series.csv"), "w") as s, open(os.path.join(d, "chains.csv"), "w") as c:
+        s.write("step,time[T],eta_over_eta0\n")
+        c.write("step,time[T],chain,theta[rad],field_angle[rad],lag[rad],end_to_end[L],"
+                "largest_gap[L],broken,cx[L],cy[L],cz[L],clusters\n")
+        for k in range(n + 1):
+            t = 4 * period * k / n
+            s.write(f"{k},{t!r},{mean + 0.3 * math.cos(2 * OMEGA * t)!r}\n")
+            c.write(f"{k},{t!r},0,{OMEGA * t - 0.2},{OMEGA * t},0.2,4.0,0.004,0,5,{ly / 2},5,1\n")
+
+
+def run(*args):
+    out = subprocess.run([sys.executable, os.path.join(SCRIPTS, args[0]), *args[1:]],
+                         capture_output=True, text=True)
+    if out.returncode != 0:
+        sys.exit(f"FAIL {args[0]}: exit {out.returncode}\n{out.stdout}\n{out.stderr}")
+    return out.stdout
+
+
+def check(condition, what):
+    print(("ok   " if condition else "FAIL ") + what)
+    if not condition:
+        sys.exit(1)
+
+
+def main():
+    with tempfile.TemporaryDirectory(prefix="magsph_plots_") as tmp:
+        checks(tmp)
+    print("all plot-script checks passed")
+
+
+def checks(tmp):
+    one = os.path.join(tmp, "one")
+    write_run(one)
+    out = run("plot_rheology.py", one, "--output", os.path.join(tmp, "r.png"))
+    words = out.split("eta/eta0 = ")[1].split()
+    # 400 samples per period: a sample more or less at the window's ends moves the mean by
+    # 0.3/1200 = 2.5e-4; the period means are equal, so the error bar is round-off.
+    check(abs(float(words[0]) - 0.9) < 5e-4 and float(words[2]) < 5e-4,
+          f"period average of 0.9 + 0.3 cos 2wt: {out.strip()}")
+    check(os.path.exists(os.path.join(tmp, "r.pdf")), "PNG and PDF written")
+    out = run("plot_rheology.py", one, "--mark-orientations", "--output", os.path.join(tmp, "m.png"))
+    check("vertical" in out and "horizontal" in out, "orientation marks found")
+    run("plot_eta_runs.py", one, one, "--periods", "2", "--output", os.path.join(tmp, "e.png"))
+
+    sweep = os.path.join(tmp, "sweep")
+    rows = [("0000_a", 5.0, 1, 0.80), ("0001_b", 5.0, 1, 0.84), ("0002_c", 10.0, 2, 0.90),
+            ("0003_d", 10.0, 2, 0.94)]
+    with open(os.path.join(tmp, "summary.csv"), "w") as f:
+        f.write("index,name,box.ly,eta_over_eta0_mean,eta_over_eta0_error,eta_over_eta0_min,"
+                "eta_over_eta0_max,n_blocks,averaged_over,field_period[T],broken,wall_seconds,status\n")
+        for k, (name, ly, chains, mean) in enumerate(rows):
+            write_run(os.path.join(sweep, name), ly, chains, mean)
+            f.write(f"{k},{name},{ly},{mean},0.01,0.5,1.2,2,periods,1570.8,0,10,completed\n")
+    os.replace(os.path.join(tmp, "summary.csv"), os.path.join(sweep, "summary.csv"))
+    out = run("plot_sweep.py", sweep, "--x", "phi", "--by", "none", "--output", os.path.join(tmp, "p.png"))
+    phi = 3 * 4 * math.pi / 3 / 500
+    check(f"{phi:.6g}" in out or f"{phi:.4g}" in out, f"phi of 3 unit beads in 10 x 5 x 10 = {phi:.6g}")
+    out = run("plot_sweep.py", sweep, "--x", "mason", "--by", "none", "--output", os.path.join(tmp, "n.png"))
+    mason = 6 * math.pi * ETA0 * SHEAR / F0
+    check(f"{mason:.4g}" in out, f"Mason number {mason:.4g} from the resolved config")
+    out = run("plot_sweep.py", sweep, "--x", "chains", "--realisations", "--by", "none",
+              "--output", os.path.join(tmp, "c.png"))
+    std = math.sqrt(2 * 0.02 ** 2)  # sample standard deviation of {m - 0.02, m + 0.02}
+    check("0.8200" in out and "0.9200" in out and f"{std:.4f}" in out,
+          f"realisations: means 0.82 and 0.92, std {std:.4f}")
+
+
+if __name__ == "__main__":
+    main()
