@@ -26,3 +26,9 @@ gtest_discover_tests(magsph_physics_tests PROPERTIES LABELS physics TIMEOUT 600
 # The plot scripts (scripts/*.py) on fabricated runs with known answers.
 add_test(NAME PlotScripts COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_plot_scripts.py)
 set_tests_properties(PlotScripts PROPERTIES LABELS unit TIMEOUT 300)
+
+# Every example configuration and sweep file validates.
+add_test(NAME ExamplesValidate
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_examples.sh $<TARGET_FILE:magsph>
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(ExamplesValidate PROPERTIES LABELS unit TIMEOUT 300)
