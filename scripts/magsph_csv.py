@@ -72,6 +72,15 @@ def config_value(config, key, run_dir=""):
     return value
 
 
+def field_omega(run_dir):
+    """omega_H of a run (magnetics.omega of its resolved config), or None without a config
+    file or a rotating/oscillating field."""
+    if not os.path.exists(os.path.join(run_dir, "config.resolved.toml")):
+        return None
+    omega = read_config(run_dir).get("magnetics", {}).get("omega", 0)
+    return float(omega) if isinstance(omega, (int, float)) and omega > 0 else None
+
+
 def whole_periods(t_first, t_last, period, n):
     """(start, end, n) of the last n whole field periods [k P, (k + n) P] inside the series
     (fewer, with a message, when the series is shorter; None when not one fits)."""

@@ -15,15 +15,15 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-from magsph_csv import (columns, config_value, fail, read_config, read_table, save,  # noqa: E402
-                        whole_periods)
+from magsph_csv import columns, fail, field_omega, read_table, save, whole_periods  # noqa: E402
 
 
 def field_period(run_dir):
     """2pi/omega_H of a run; stops when the run has no rotating or oscillating field."""
-    omega = config_value(read_config(run_dir), "magnetics.omega", run_dir)
-    if not isinstance(omega, (int, float)) or omega <= 0:
-        fail(f"{run_dir}: magnetics.omega = {omega}: no field period to scale the time by")
+    omega = field_omega(run_dir)
+    if omega is None:
+        fail(f"{run_dir}: no config.resolved.toml with magnetics.omega > 0: no field period to "
+             "scale the time by")
     return 2 * math.pi / omega
 
 

@@ -20,23 +20,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from magsph_csv import columns, fail, read_table, save, whole_periods  # noqa: E402
-
-
-def field_omega(run_dir):
-    """omega_H from the run's resolved configuration (magnetics.omega), or None."""
-    path = os.path.join(run_dir, "config.resolved.toml")
-    if not os.path.exists(path):
-        return None
-    section = None
-    for line in open(path):
-        line = line.split("#")[0].strip()
-        if line.startswith("["):
-            section = line.strip("[]")
-        m = re.match(r"omega\s*=\s*([-+0-9.eE]+)", line)
-        if section == "magnetics" and m:
-            return float(m.group(1)) or None
-    return None
+from magsph_csv import columns, fail, field_omega, read_table, save, whole_periods  # noqa: E402
 
 
 def period_average(t, eta, period, transient):

@@ -25,7 +25,7 @@ using testing_support::measured;
 
 struct Forces {
   Vec3 bead0, bead1; ///< SPH force on each bead at t = 0 [M L T^-2]
-  double p_background, area_scale;
+  double p_background;
 };
 
 /// Two fixed beads 0.2a apart along x in a fluid at rest, both 0.2a above the lower wall
@@ -51,15 +51,14 @@ Forces forces_at_rest(bool body_background_pressure) {
   const Simulation sim(p);
   const int first_bead = static_cast<int>(sim.bodies().bodies().size()) - 2;
   return {sim.body_force(first_bead), sim.body_force(first_bead + 1),
-          EquationOfState(p.fluid.rho0, 4.0, p.fluid.gamma, p.fluid.rho_ref_factor)
-              .pressure(p.fluid.rho0),
-          1.0};
+          EquationOfState(p.fluid.rho0, *p.fluid.sound_speed, p.fluid.gamma, p.fluid.rho_ref_factor)
+              .pressure(p.fluid.rho0)};
 }
 
 TEST(BackgroundPressure, AUniformPressurePressesNoBeadTowardAnotherOrAWall) {
   const Forces with = forces_at_rest(true);
   const Forces without = forces_at_rest(false);
-  const double unit = with.p_background * with.area_scale; // p_bg a^2
+  const double unit = with.p_background; // p_bg a^2 with a = 1
   measured("background_pressure_p_bg", with.p_background);
   measured("glue_bead_bead_x_over_pbg_a2", without.bead0.x / unit);
   measured("glue_bead_wall_z_over_pbg_a2", without.bead0.z / unit);

@@ -365,7 +365,7 @@ std::string to_toml(const SimulationParams& p) {
         "no-slip extrapolates the deviation from the rigid motion");
   w.key("body_background_pressure",
         std::string(p.fluid.body_background_pressure ? "true" : "false"),
-        "boundary particles of different bodies push with the EOS pressure at rho0");
+        "boundary particles of different bodies push with the fluid's rest pressure");
 
   w.table("flow");
   w.key("shear_rate", p.flow.shear_rate, "[T^-1] wall-driven shear rate (walls only)");

@@ -47,7 +47,7 @@ struct FluidParams {
   /// false, the literal rule, its velocity relative to the nearest surface point.
   bool no_slip_rigid = true;
   /// Boundary particles of different bodies (bead-bead, bead-wall) push each other with the
-  /// fluid's background pressure p(rho0), the push of the fluid they keep out of the gap;
+  /// fluid's rest pressure p(rho_rest), the push of the fluid they keep out of the gap;
   /// without it a uniform pressure presses touching beads together (docs/MODEL.md, "Background
   /// pressure between bodies").
   bool body_background_pressure = true;

@@ -47,14 +47,15 @@ ChainShape analyse_chain(std::span<const Vec3> centres, double a, const Box& box
 /// (−π, π]. With (u, w) = rotation_axes(plane, sense) it grows as the axis turns with the field.
 double angle_in_plane(const Vec3& axis, const Vec3& u, const Vec3& w) noexcept;
 
-/// Unwraps a sequence of headless-axis angles (period π) into a continuous angle over turns:
-/// value = raw + offset, where offset changes by multiples of π so that each step lies in
-/// [−π/2, π/2). The first update returns raw itself. The state (previous_raw, offset, started)
-/// is what a checkpoint must save; restore() puts it back.
 /// The continuous angle of a headless axis without state: the value raw − kπ nearest to
 /// \p previous [rad]. k is an integer, so a series resumed from its last written angle
 /// continues exactly (chains.csv); AngleUnwrapper is the same idea for an in-memory sequence.
 double unwrap_headless(double raw, double previous) noexcept;
+
+/// Unwraps a sequence of headless-axis angles (period π) into a continuous angle over turns:
+/// value = raw + offset, where offset changes by multiples of π so that each step lies in
+/// [−π/2, π/2). The first update returns raw itself. The state (previous_raw, offset, started)
+/// is what a checkpoint must save; restore() puts it back.
 
 class AngleUnwrapper {
 public:
