@@ -9,3 +9,5 @@ file(GLOB MAGSPH_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.c
 add_executable(magsph_benchmarks ${MAGSPH_BENCH_SOURCES})
 target_link_libraries(magsph_benchmarks PRIVATE magsph::core magsph_warnings benchmark::benchmark
                                                 benchmark::benchmark_main)
+# As for the library: sqrt without the errno branch, so that the cell-loop kernel vectorises.
+target_compile_options(magsph_benchmarks PRIVATE -fno-math-errno)

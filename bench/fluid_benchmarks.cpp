@@ -8,9 +8,13 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <initializer_list>
+#include <vector>
 
+#include "cell_loop_density.hpp"
 #include "magsph/run/simulation.hpp"
 #include "workload.hpp"
 
@@ -25,7 +29,7 @@ int thread_arg(const benchmark::State& st) {
 void BM_NeighbourBuild(benchmark::State& st) {
   PassSetup s(st.range(0), thread_arg(st));
   for (auto _ : st) {
-    s.list.build(s.state.particles.x, s.scratch.threads());
+    s.list.build(s.state.particles.x, s.scratch.threads(), s.state.particles.kind);
     benchmark::DoNotOptimize(s.list.neighbours(0).data());
     benchmark::ClobberMemory();
   }
@@ -41,6 +45,29 @@ void BM_DensityPass(benchmark::State& st) {
     benchmark::ClobberMemory();
   }
   report(st, s.state.particles.size(), thread_arg(st), s.list.pair_count(), s.bytes());
+}
+
+/// The same density sum from cell loops rebinned every step (cell_loop_density.hpp): the
+/// alternative to the list, measured against BM_DensityPass. The list's figure excludes its
+/// rebuilds (every few hundred steps here); this one includes the binning it needs each step.
+void BM_DensityCellLoop(benchmark::State& st) {
+  PassSetup s(st.range(0), thread_arg(st));
+  CellLoopDensity cells(s.state.box, s.fluid.kernel());
+  std::vector<double> d(s.state.particles.size());
+  for (auto _ : st) {
+    cells.compute(s.state.particles.x, d, s.scratch.threads());
+    benchmark::DoNotOptimize(d.data());
+    benchmark::ClobberMemory();
+  }
+  // The same sums as the list's pass, to round-off.
+  double worst = 0.0;
+  for (std::size_t i = 0; i < d.size(); ++i)
+    worst = std::max(worst, std::abs(d[i] - s.state.particles.d[i]) / s.state.particles.d[i]);
+  if (worst > 1e-12)
+    st.SkipWithError("cell-loop density differs from the list's");
+  report(st, s.state.particles.size(), thread_arg(st), s.list.pair_count(),
+         s.state.particles.bytes() + cells.bytes());
+  st.counters["candidates"] = cells.candidates_per_particle();
 }
 
 /// SphFluid::compute_forces: pressure and viscous accelerations of eq. (1).
@@ -88,6 +115,7 @@ void large_sizes(benchmark::internal::Benchmark* b) {
 
 BENCHMARK(BM_NeighbourBuild)->Apply(standard_sizes);
 BENCHMARK(BM_DensityPass)->Apply(standard_sizes);
+BENCHMARK(BM_DensityCellLoop)->Apply(standard_sizes);
 BENCHMARK(BM_ForcePass)->Apply(standard_sizes);
 BENCHMARK(BM_FullStep)->Apply(standard_sizes);
 

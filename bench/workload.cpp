@@ -10,7 +10,7 @@ PassSetup::PassSetup(std::int64_t particles, int threads)
       list(state.box, derived.r_cut, params.neighbour.skin_over_dx * params.fluid.dx),
       fluid(make_sph_fluid(state.box, params, derived)) {
   scratch.resize(threads, state.particles.size());
-  list.build(state.particles.x, threads);
+  list.build(state.particles.x, threads, state.particles.kind);
   fluid.compute_density(list, state.particles, scratch);
 }
 

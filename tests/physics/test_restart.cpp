@@ -29,6 +29,8 @@ shear_rate = 0.2
 initial = "shear"
 [time]
 end_time = 0.45
+[neighbour]
+reorder_every = 7
 [output]
 every = 4
 checkpoint_every = 10

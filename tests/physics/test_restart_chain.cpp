@@ -1,6 +1,7 @@
 // Restart with the close-range and magnetic terms active: a chain of free beads at a small gap
 // (lubrication split, repulsion) in a rotating field, stopped and resumed, writes exactly the
-// series of an uninterrupted run, chains.csv (unwrapped angle) included, with 1 and 2 threads.
+// series of an uninterrupted run, chains.csv (unwrapped angle) included, with 1 and 2 threads;
+// the particles are reordered every 7 steps, before and after the checkpoint.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -26,6 +27,8 @@ eta0 = 0.5
 sound_speed = 0.5
 [time]
 end_time = 0.9
+[neighbour]
+reorder_every = 7
 [output]
 every = 4
 checkpoint_every = 10

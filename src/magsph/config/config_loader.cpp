@@ -228,6 +228,8 @@ SimulationParams read_params(ConfigReader& reader) {
   Section neighbour = root.section("neighbour");
   p.neighbour.skin_over_dx =
       neighbour.get("skin_over_dx", p.neighbour.skin_over_dx, in_range(0.0, 1.0, !kOpen, kOpen));
+  p.neighbour.reorder_every =
+      neighbour.get("reorder_every", p.neighbour.reorder_every, non_negative());
   neighbour.reject_unknown_keys();
 
   Section output = root.section("output");
@@ -382,6 +384,8 @@ std::string to_toml(const SimulationParams& p) {
 
   w.table("neighbour");
   w.key("skin_over_dx", p.neighbour.skin_over_dx, "Verlet skin / dx, in [0, 1)");
+  w.key("reorder_every", std::to_string(p.neighbour.reorder_every),
+        "steps between space-filling reorderings, 0 = never");
 
   w.table("output");
   w.key("every", std::to_string(p.output.every), "steps between samples, >= 1");

@@ -40,6 +40,14 @@ public:
     return d;
   }
 
+  /// The same minimum image without a branch (one rounding per component), for vectorised
+  /// pair loops: d - L nearbyint(d / L) in the periodic directions, d in the others.
+  Vec3 min_image(Vec3 d) const noexcept {
+    d.x -= length_.x * std::nearbyint(d.x * inv_length_.x);
+    d.y -= length_.y * std::nearbyint(d.y * inv_length_.y);
+    d.z -= length_.z * std::nearbyint(d.z * inv_length_.z);
+    return d;
+  }
   /// Maps a position back into [0, L) in the periodic directions.
   Vec3 wrap(Vec3 x) const noexcept {
     for (int k = 0; k < 3; ++k) {

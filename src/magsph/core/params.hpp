@@ -163,6 +163,9 @@ struct TimeParams {
 /// Neighbour search.
 struct NeighbourParams {
   double skin_over_dx = 0.15; ///< Verlet skin in units of dx (0 rebuilds every step)
+  /// Steps between reorderings of the particles along a space-filling curve (0: never). At
+  /// fixed step numbers, so that a resumed run reorders where the uninterrupted one did.
+  std::int64_t reorder_every = 100;
 };
 
 /// Diagnostics and output schedule.

@@ -1,5 +1,7 @@
 #include "magsph/core/particle_store.hpp"
 
+#include "magsph/core/error.hpp"
+
 namespace magsph {
 namespace {
 
@@ -7,7 +9,22 @@ template <class T> std::size_t capacity_bytes(const std::vector<T>& v) {
   return v.capacity() * sizeof(T);
 }
 
+template <class T> void apply(std::vector<T>& v, std::span<const std::uint32_t> order) {
+  std::vector<T> out(v.size());
+  for (std::size_t s = 0; s < order.size(); ++s)
+    out[s] = v[order[s]];
+  v.swap(out);
+}
+
 } // namespace
+
+void ParticleStore::permute(std::span<const std::uint32_t> order) {
+  if (order.size() != size())
+    throw SetupError("ParticleStore::permute: the order must list every particle once");
+  apply(x, order), apply(v, order), apply(a, order), apply(d, order), apply(p, order);
+  apply(inv_d2, order), apply(depth, order), apply(kind, order), apply(surface, order);
+  apply(id, order);
+}
 
 void ParticleStore::reserve(std::size_t n) {
   x.reserve(n), v.reserve(n), a.reserve(n), d.reserve(n), p.reserve(n), inv_d2.reserve(n),

@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "magsph/core/vec3.hpp"
@@ -36,6 +37,8 @@ struct ParticleStore {
   void reserve(std::size_t n);
   /// Appends one particle; the returned slot index is its position in every array.
   std::size_t add(const Vec3& pos, const Vec3& vel, Kind k, std::int32_t surface_id, double dep);
+  /// Reorders every array: slot s takes the particle now in slot order[s] (a permutation).
+  void permute(std::span<const std::uint32_t> order);
   /// Bytes held by the arrays (capacity, not size).
   std::size_t bytes() const noexcept;
 };

@@ -71,12 +71,14 @@ VerletList::VerletList(const Box& box, double cutoff, double skin)
     throw SetupError("VerletList: cutoff must be > 0 and skin >= 0");
 }
 
-void VerletList::build(std::span<const Vec3> x, int threads) {
+void VerletList::build(std::span<const Vec3> x, int threads, std::span<const Kind> kind) {
   if (threads <= 0)
     threads = omp_get_max_threads();
   const std::size_t n = x.size();
   if (n >= std::numeric_limits<std::uint32_t>::max())
     throw SetupError("VerletList: too many particles for 32-bit indices");
+  if (!kind.empty() && kind.size() != n)
+    throw SetupError("VerletList: one kind per particle expected");
   const double r_list = radius();
   const Grid g = make_grid(box_, x, r_list);
   const std::size_t n_cells = static_cast<std::size_t>(g.n[0]) * g.n[1] * g.n[2];
@@ -118,37 +120,44 @@ void VerletList::build(std::span<const Vec3> x, int threads) {
         }
   };
 
-  count_.resize(n);
+  // Two passes: count each row into offset_[i + 1], then fill the rows.
+  offset_.resize(n + 1);
+  offset_[0] = 0;
 #pragma omp parallel for schedule(dynamic, 256) num_threads(threads)
   for (std::size_t i = 0; i < n; ++i) {
     std::uint32_t c = 0;
     visit(i, [&](std::uint32_t) { ++c; });
-    count_[i] = c;
+    offset_[i + 1] = c;
   }
-  offset_.resize(n + 1);
-  offset_[0] = 0;
   std::uint64_t total = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    total += count_[i];
+    total += offset_[i + 1];
     if (total >= std::numeric_limits<std::uint32_t>::max())
       throw SetupError("VerletList: too many pairs for 32-bit offsets");
     offset_[i + 1] = static_cast<std::uint32_t>(total);
   }
   index_.resize(total);
+  split_.resize(n);
+  const auto is_fluid = [&](std::uint32_t j) { return kind.empty() || kind[j] == Kind::Fluid; };
 #pragma omp parallel for schedule(dynamic, 256) num_threads(threads)
   for (std::size_t i = 0; i < n; ++i) {
-    std::uint32_t* out = index_.data() + offset_[i];
+    std::uint32_t* const first = index_.data() + offset_[i];
+    std::uint32_t* out = first;
     visit(i, [&](std::uint32_t j) { *out++ = j; });
-    // Ascending j: the order does not depend on the cell visiting order.
-    std::sort(index_.data() + offset_[i], out);
+    // Fluid part first; each part ascending, so the order does not depend on the cell visits.
+    std::uint32_t* const mid = std::partition(first, out, is_fluid);
+    std::sort(first, mid);
+    std::sort(mid, out);
+    split_[i] = static_cast<std::uint32_t>(mid - index_.data());
   }
+  split_by_kind_ = !kind.empty();
   moved_ = 0.0;
   ++builds_;
 }
 
 std::size_t VerletList::bytes() const noexcept {
   const auto b = [](const std::vector<std::uint32_t>& v) { return v.capacity() * 4; };
-  return b(offset_) + b(index_) + b(count_) + b(cell_start_) + b(cell_particles_) + b(cell_of_);
+  return b(offset_) + b(index_) + b(split_) + b(cell_start_) + b(cell_particles_) + b(cell_of_);
 }
 
 } // namespace magsph

@@ -30,6 +30,12 @@ void RigidBodies::attach(int b, std::size_t i, const Vec3& position, const Box& 
   body.extent = std::max(body.extent, norm(arm));
 }
 
+void RigidBodies::renumber(std::span<const std::uint32_t> new_slot) {
+  for (auto& members : members_)
+    for (std::uint32_t& i : members)
+      i = new_slot[i];
+}
+
 void RigidBodies::gather(const ParticleStore& s, double particle_mass) {
   for (std::size_t b = 0; b < bodies_.size(); ++b) {
     RigidBody& body = bodies_[b];

@@ -49,6 +49,8 @@ public:
   int body_of_surface(int s) const { return surface_body_.at(s); }
   /// Particle indices of body b.
   std::span<const std::uint32_t> particles(int b) const { return members_.at(b); }
+  /// Follows a reordering of the store: a particle in slot i moves to slot new_slot[i].
+  void renumber(std::span<const std::uint32_t> new_slot);
   /// Registers surface s as belonging to body b.
   void own_surface(int b, int s);
 

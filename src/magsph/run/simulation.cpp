@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "magsph/core/error.hpp"
+#include "magsph/neighbour/spatial_order.hpp"
 #include "magsph/setup/fluid_factory.hpp"
 
 #include <omp.h>
@@ -34,7 +35,7 @@ Simulation::Simulation(const SimulationParams& params, InitialState state)
     x = box_.wrap(x);
   bodies_.place(store_, surfaces_, box_);
   scratch_.resize(resolve_threads(params_.threads), store_.size());
-  list_.build(store_.x, scratch_.threads());
+  list_.build(store_.x, scratch_.threads(), store_.kind);
   compute_forces(time_);
 }
 
@@ -59,6 +60,11 @@ void Simulation::lubricate(double dt) {
 }
 
 void Simulation::step() {
+  // At fixed step numbers, before any array pointer is taken: a resumed run reorders where the
+  // uninterrupted one did, and the arrays keep their order through the step.
+  const std::int64_t reorder_every = params_.neighbour.reorder_every;
+  if (reorder_every > 0 && step_ > 0 && step_ % reorder_every == 0)
+    reorder();
   const std::size_t n = store_.size();
   const double h = 0.5 * dt_;
   Vec3* x = store_.x.data();
@@ -89,7 +95,7 @@ void Simulation::step() {
 
   list_.note_displacement(std::max(std::sqrt(vmax2) * dt_, bodies_.max_displacement(dt_)));
   if (list_.stale())
-    list_.build(store_.x, scratch_.threads());
+    list_.build(store_.x, scratch_.threads(), store_.kind);
 
   compute_forces(time_ + dt_);
 
@@ -106,6 +112,19 @@ void Simulation::step() {
   ++step_;
 }
 
+void Simulation::reorder() {
+  apply_order(spatial_order(box_, store_.x, 0.5 * derived_.r_cut));
+  list_.build(store_.x, scratch_.threads(), store_.kind);
+}
+
+void Simulation::apply_order(std::span<const std::uint32_t> order) {
+  std::vector<std::uint32_t> new_slot(order.size());
+  for (std::size_t s = 0; s < order.size(); ++s)
+    new_slot[order[s]] = static_cast<std::uint32_t>(s);
+  store_.permute(order);
+  bodies_.renumber(new_slot);
+}
+
 void Simulation::advance(std::int64_t n) {
   for (std::int64_t k = 0; k < n; ++k)
     step();
@@ -116,6 +135,7 @@ DynamicState Simulation::dynamic_state() const {
   s.time = time_;
   s.step = step_;
   s.x = store_.x, s.v = store_.v, s.a = store_.a;
+  s.id = store_.id;
   for (const RigidBody& b : bodies_.bodies()) {
     const Eigen::Quaterniond& q = b.orientation;
     s.bodies.push_back({b.position,
@@ -131,12 +151,28 @@ DynamicState Simulation::dynamic_state() const {
 
 void Simulation::restore(const DynamicState& s) {
   if (s.x.size() != store_.size() || s.v.size() != store_.size() || s.a.size() != store_.size() ||
-      s.bodies.size() != bodies_.size())
+      (!s.id.empty() && s.id.size() != store_.size()) || s.bodies.size() != bodies_.size())
     throw SetupError(fmt::format("restore: the state has {} particles and {} bodies, the "
                                  "simulation {} and {}",
                                  s.x.size(), s.bodies.size(), store_.size(), bodies_.size()));
   time_ = s.time;
   step_ = s.step;
+  // The saved slot order (particle ids), then the arrays in that order.
+  if (!s.id.empty()) {
+    const auto n = static_cast<std::int64_t>(store_.size());
+    std::vector<std::uint32_t> slot_of_id(store_.size(), 0), order(store_.size(), 0);
+    std::vector<bool> seen(store_.size(), false);
+    for (std::size_t k = 0; k < store_.size(); ++k)
+      slot_of_id[static_cast<std::size_t>(store_.id[k])] = static_cast<std::uint32_t>(k);
+    for (std::size_t k = 0; k < store_.size(); ++k) {
+      const std::int64_t id = s.id[k];
+      if (id < 0 || id >= n || seen[static_cast<std::size_t>(id)])
+        throw SetupError("restore: the particle ids of the state are not a permutation");
+      seen[static_cast<std::size_t>(id)] = true;
+      order[k] = slot_of_id[static_cast<std::size_t>(id)];
+    }
+    apply_order(order);
+  }
   store_.x = s.x, store_.v = s.v, store_.a = s.a;
   auto bodies = bodies_.bodies();
   for (std::size_t k = 0; k < bodies.size(); ++k) {
@@ -149,7 +185,7 @@ void Simulation::restore(const DynamicState& s) {
                                        from.orientation[2], from.orientation[3]);
   }
   bodies_.place(store_, surfaces_, box_);
-  list_.build(store_.x, scratch_.threads());
+  list_.build(store_.x, scratch_.threads(), store_.kind);
 }
 
 std::size_t Simulation::bytes() const noexcept {

@@ -33,7 +33,8 @@ namespace magsph {
 struct DynamicState {
   double time = 0.0;
   std::int64_t step = 0;
-  std::vector<Vec3> x, v, a; ///< every particle
+  std::vector<Vec3> x, v, a;    ///< every particle, in slot order
+  std::vector<std::int64_t> id; ///< the particle id in each slot (empty: ids in slot order)
   struct Body {
     Vec3 position, velocity, angular_velocity, angular_momentum, force, torque;
     std::array<double, 4> orientation{1.0, 0.0, 0.0, 0.0}; ///< unit quaternion (w, x, y, z)
@@ -52,6 +53,9 @@ public:
   void step();
   /// Advances by \p n steps.
   void advance(std::int64_t n);
+  /// Sorts the particles along a Morton curve of cells r_cut/2 wide and rebuilds the list;
+  /// step() does this every neighbour.reorder_every steps. Results change by round-off only.
+  void reorder();
 
   const SimulationParams& params() const noexcept { return params_; }
   const DerivedQuantities& derived() const noexcept { return derived_; }
@@ -89,6 +93,8 @@ private:
   void compute_forces(double t);
   /// Lubrication over dt on the bodies' velocities (the caller places their particles).
   void lubricate(double dt);
+  /// Moves the particle in slot order[s] to slot s, in the store and the bodies.
+  void apply_order(std::span<const std::uint32_t> order);
 
   SimulationParams params_;
   DerivedQuantities derived_;

@@ -2,6 +2,11 @@
 
 #include <omp.h>
 
+#include <algorithm>
+#include <cmath>
+
+#include "magsph/core/error.hpp"
+
 namespace magsph {
 namespace {
 
@@ -17,6 +22,82 @@ template <class T> void reduce_into(std::vector<std::vector<T>>& parts, T* resul
     }
 }
 
+/// Pairs per vector block of a row: rows are ~60 entries at the default resolution.
+constexpr std::size_t kChunk = 64;
+
+// The two row kernels below are branch-free so that their inner loops vectorise: W and dW/dr
+// vanish beyond the cut-off, so listed pairs in the skin add zero. Values are computed in a
+// vector loop over a block of the row, then summed and scattered into out[j] by a scalar loop
+// in row order: hardware scatters are slower than scalar stores on the machines measured
+// (docs/PERFORMANCE.md), and a sum in row order does not depend on which skin pairs the list
+// holds (adding 0.0 changes nothing), so a run resumed with a freshly built list repeats the
+// uninterrupted one bit for bit. The j of one row are distinct. Box and kernel are taken by
+// value so that the vectoriser sees their fields as loop invariants.
+
+/// sum_j W(r_ij) over row i; each W is also added to out[j].
+double density_row(const Box box, const QuinticKernel kernel, const Vec3 xi,
+                   std::span<const std::uint32_t> row, const Vec3* __restrict x,
+                   double* __restrict out) {
+  const std::uint32_t* idx = row.data();
+  const std::size_t m = row.size();
+  double di = 0.0;
+  for (std::size_t k0 = 0; k0 < m; k0 += kChunk) {
+    const std::size_t len = std::min(kChunk, m - k0);
+    double w[kChunk];
+#pragma omp simd
+    for (std::size_t k = 0; k < len; ++k)
+      w[k] = kernel.value(std::sqrt(norm2(box.min_image(xi - x[idx[k0 + k]]))));
+    for (std::size_t k = 0; k < len; ++k) {
+      di += w[k];
+      out[idx[k0 + k]] += w[k];
+    }
+  }
+  return di;
+}
+
+struct FluidPairConstants {
+  Box box;
+  QuinticKernel kernel;
+  double visc;     ///< (D + 2) eta0
+  double inv_m;    ///< 1 / m
+  double r2_floor; ///< r^2 floor: a coincident pair (r_ij = 0) adds zero rather than NaN
+};
+
+/// The eq. (1) acceleration of fluid particle i from the fluid particles of its row; each
+/// pair's opposite is subtracted from out[j].
+Vec3 fluid_row(const FluidPairConstants c, std::size_t i, std::span<const std::uint32_t> row,
+               const Vec3* __restrict x, const Vec3* __restrict v, const double* __restrict p,
+               const double* __restrict inv_d2, Vec3* __restrict out) {
+  const Vec3 xi = x[i], vi = v[i];
+  const double inv_di2 = inv_d2[i];
+  const double pi = p[i] * inv_di2;
+  const std::uint32_t* idx = row.data();
+  const std::size_t m = row.size();
+  double fx = 0.0, fy = 0.0, fz = 0.0;
+  for (std::size_t k0 = 0; k0 < m; k0 += kChunk) {
+    const std::size_t len = std::min(kChunk, m - k0);
+    double gx[kChunk], gy[kChunk], gz[kChunk];
+#pragma omp simd
+    for (std::size_t k = 0; k < len; ++k) {
+      const std::uint32_t j = idx[k0 + k];
+      const Vec3 rij = c.box.min_image(xi - x[j]);
+      const double r2 = std::max(norm2(rij), c.r2_floor);
+      const double inv_r = 1.0 / std::sqrt(r2);
+      const double wp = c.kernel.derivative(r2 * inv_r);
+      const double inv_dj2 = inv_d2[j];
+      const double visc_term = c.visc * (inv_di2 + inv_dj2) * dot(rij, vi - v[j]) * inv_r * inv_r;
+      const double scale = (visc_term - (pi + p[j] * inv_dj2)) * wp * inv_r * c.inv_m;
+      gx[k] = rij.x * scale, gy[k] = rij.y * scale, gz[k] = rij.z * scale;
+    }
+    for (std::size_t k = 0; k < len; ++k) {
+      fx += gx[k], fy += gy[k], fz += gz[k];
+      Vec3& o = out[idx[k0 + k]];
+      o.x -= gx[k], o.y -= gy[k], o.z -= gz[k];
+    }
+  }
+  return {fx, fy, fz};
+}
+
 } // namespace
 
 void SphFluid::compute_density(const VerletList& list, ParticleStore& s,
@@ -25,7 +106,6 @@ void SphFluid::compute_density(const VerletList& list, ParticleStore& s,
   const Vec3* x = s.x.data();
   double* d = s.d.data();
   const double w0 = kernel_.self_value();
-  const double rc2 = kernel_.cutoff() * kernel_.cutoff();
   for (std::size_t i = 0; i < n; ++i)
     d[i] = w0;
 
@@ -35,15 +115,7 @@ void SphFluid::compute_density(const VerletList& list, ParticleStore& s,
 #pragma omp for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
       const Vec3 xi = x[i];
-      double di = 0.0;
-      for (const std::uint32_t j : list.neighbours(i)) {
-        const double r2 = norm2(box_.separation(xi, x[j]));
-        if (r2 >= rc2)
-          continue;
-        const double w = kernel_.value(std::sqrt(r2));
-        di += w;
-        out[j] += w;
-      }
+      const double di = density_row(box_, kernel_, xi, list.neighbours(i), x, out);
       out[i] += di;
     }
     reduce_into(scratch.scalars(), d, n);
@@ -75,8 +147,11 @@ void SphFluid::compute_forces(const VerletList& list, std::span<const BodyGeomet
   // boundary particles take the place of fluid that would push the other at p(rho0).
   const double p_background = params_.body_background_pressure;
   const bool between_bodies = p_background != 0.0;
+  if (!list.split_by_kind())
+    throw SetupError("SphFluid::compute_forces: the neighbour list was built without kinds");
   for (std::size_t i = 0; i < n; ++i)
     a[i] = Vec3{};
+  const FluidPairConstants c{box_, kernel_, visc, inv_m, 1e-30 * rc2};
 
   // Velocity difference v_i - v_j, with the Morris artificial velocity on the boundary side:
   // d_j is measured behind the tangent plane at the surface point nearest the fluid particle.
@@ -103,12 +178,14 @@ void SphFluid::compute_forces(const VerletList& list, std::span<const BodyGeomet
     Vec3* out = scratch.vector(omp_get_thread_num(), a);
 #pragma omp for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
-      const Vec3 xi = x[i], vi = v[i];
+      const Vec3 xi = x[i];
       const bool fluid_i = kind[i] == Kind::Fluid;
       const double inv_di2 = inv_d2[i];
-      const double pi = p[i] * inv_di2;
-      Vec3 fi{};
-      for (const std::uint32_t j : list.neighbours(i)) {
+      Vec3 fi = fluid_i ? fluid_row(c, i, list.fluid_neighbours(i), x, v, p, inv_d2, out) : Vec3{};
+      // Pairs with a boundary particle on either side: Morris no-slip, or the background
+      // pressure between two bodies.
+      const auto rest = fluid_i ? list.boundary_neighbours(i) : list.neighbours(i);
+      for (const std::uint32_t j : rest) {
         const Vec3 rij = box_.separation(xi, x[j]);
         const double r2 = norm2(rij);
         if (r2 >= rc2 || r2 == 0.0)
@@ -124,14 +201,14 @@ void SphFluid::compute_forces(const VerletList& list, std::span<const BodyGeomet
           out[j] -= f;
           continue;
         }
-        const Vec3 vij = fluid_i && fluid_j ? vi - v[j] : relative_velocity(i, j);
+        const Vec3 vij = relative_velocity(i, j);
         const double r = std::sqrt(r2);
         const double inv_r = 1.0 / r;
         const double wp = kernel_.derivative(r);
         const double inv_dj2 = inv_d2[j];
-        const double scale =
-            (-(pi + p[j] * inv_dj2) + visc * (inv_di2 + inv_dj2) * dot(rij, vij) * inv_r * inv_r) *
-            wp * inv_r * inv_m;
+        const double scale = (-(p[i] * inv_di2 + p[j] * inv_dj2) +
+                              visc * (inv_di2 + inv_dj2) * dot(rij, vij) * inv_r * inv_r) *
+                             wp * inv_r * inv_m;
         const Vec3 f = rij * scale;
         fi += f;
         out[j] -= f;

@@ -1,6 +1,7 @@
 // The half neighbour list against brute force, in boxes only a few cut-offs wide.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 #include <set>
 #include <utility>
@@ -73,6 +74,33 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{"Unequal", {5.3, 2.0, 2.7}, {true, true, true}, 0.9, 0.05},
                       Case{"NotPeriodic", {4.0, 4.0, 3.0}, {false, false, false}, 0.8, 0.1}),
     [](const ::testing::TestParamInfo<Case>& p) { return std::string(p.param.name); });
+
+TEST(VerletList, RowsListFluidNeighboursFirstThenBoundaryOnesEachAscending) {
+  const Box box({3.0, 3.0, 3.0}, {true, true, true});
+  const auto x = random_points({0, 0, 0}, {3, 3, 3}, 500, 7);
+  std::vector<Kind> kind(x.size(), Kind::Fluid);
+  for (std::size_t i = 0; i < x.size(); i += 3)
+    kind[i] = Kind::Boundary;
+  VerletList list(box, 0.9, 0.1);
+  list.build(x, 2, kind);
+  ASSERT_TRUE(list.split_by_kind());
+  EXPECT_EQ(listed(list), brute_force(box, x, 1.0));
+  std::size_t boundary_entries = 0;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const auto fluid = list.fluid_neighbours(i), boundary = list.boundary_neighbours(i);
+    EXPECT_EQ(fluid.size() + boundary.size(), list.neighbours(i).size());
+    EXPECT_TRUE(std::is_sorted(fluid.begin(), fluid.end()));
+    EXPECT_TRUE(std::is_sorted(boundary.begin(), boundary.end()));
+    for (const std::uint32_t j : fluid)
+      EXPECT_EQ(kind[j], Kind::Fluid);
+    for (const std::uint32_t j : boundary)
+      EXPECT_EQ(kind[j], Kind::Boundary);
+    boundary_entries += boundary.size();
+  }
+  EXPECT_GT(boundary_entries, list.pair_count() / 4); // a third of the particles are boundary
+  list.build(x);
+  EXPECT_FALSE(list.split_by_kind());
+}
 
 TEST(VerletList, StaleOnceDisplacementPassesHalfTheSkin) {
   const Box box({3.0, 3.0, 3.0}, {true, true, true});
