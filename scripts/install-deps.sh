@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Installs the Debian packages magsph needs to build, test and plot. Idempotent: packages that
 # are already present are skipped, and nothing is done when everything is installed.
+#   scripts/install-deps.sh            build, test and plot
+#   scripts/install-deps.sh --compare  also MPI and the Debian source tools for compare_lammps.sh
 set -euo pipefail
 
 packages=(
@@ -9,6 +11,10 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   python3 python3-numpy python3-matplotlib python3-h5py
 )
+# --compare: also what scripts/compare_lammps.sh needs to build and run LAMMPS (not CI).
+if [ "${1:-}" = "--compare" ]; then
+  packages+=(openmpi-bin libopenmpi-dev xz-utils)
+fi
 
 missing=()
 for p in "${packages[@]}"; do

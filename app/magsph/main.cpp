@@ -8,6 +8,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <ctime>
 #include <filesystem>
@@ -130,7 +131,9 @@ int cmd_bench(long particles, int steps, int threads, const std::string& json) {
   const double listed = static_cast<double>(sim.neighbours().pair_count()) / np;
   const double bytes = static_cast<double>(sim.bytes()) / np;
   fmt::print("magsph bench: periodic fluid box, dx = 0.3, r_cut = 0.9, rho0 = 1, eta0 = 0.5\n");
-  fmt::print("  particles               {}\n", sim.particles().size());
+  fmt::print("  particles               {} (a cube of {} lattice sites a side)\n",
+             sim.particles().size(), std::lround(std::cbrt(np)));
+  fmt::print("  time step               {:.6g}\n", sim.dt());
   fmt::print("  threads                 {}\n", sim.threads());
   fmt::print("  steps timed             {} (list rebuilt {} times)\n", steps,
              sim.neighbours().builds() - builds0);
@@ -142,10 +145,13 @@ int cmd_bench(long particles, int steps, int threads, const std::string& json) {
   if (!json.empty())
     write_text(
         json,
-        fmt::format("{{\"particles\": {}, \"threads\": {}, \"steps\": {}, "
+        fmt::format("{{\"particles\": {}, \"side\": {}, \"dx\": {}, \"r_cut\": {}, "
+                    "\"skin\": {}, \"dt\": {:.9g}, \"threads\": {}, \"steps\": {}, "
                     "\"neighbours_per_particle\": {:.2f}, \"wall_seconds\": {:.4f}, "
                     "\"particle_steps_per_second\": {:.6g}, \"bytes_per_particle\": {:.1f}}}\n",
-                    sim.particles().size(), sim.threads(), steps, neighbours, wall, rate, bytes));
+                    sim.particles().size(), std::lround(std::cbrt(np)), p.fluid.dx, q.r_cut,
+                    p.neighbour.skin_over_dx * p.fluid.dx, sim.dt(), sim.threads(), steps,
+                    neighbours, wall, rate, bytes));
   return 0;
 }
 
