@@ -30,7 +30,7 @@ void BM_NeighbourBuild(benchmark::State& st) {
   PassSetup s(st.range(0), thread_arg(st));
   for (auto _ : st) {
     s.list.build(s.state.particles.x, s.scratch.threads(), s.state.particles.kind);
-    benchmark::DoNotOptimize(s.list.neighbours(0).data());
+    benchmark::DoNotOptimize(s.list.pair_count());
     benchmark::ClobberMemory();
   }
   report(st, s.state.particles.size(), thread_arg(st), s.list.pair_count(), s.bytes());

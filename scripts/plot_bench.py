@@ -7,7 +7,8 @@ Make the input with
 and plot it with
   scripts/plot_bench.py bench.json -o bench        # writes bench.png and bench.pdf
 
-With --benchmark_repetitions the median aggregate of each case is plotted."""
+With --benchmark_repetitions the median aggregate of each case is plotted. Every case,
+the bead stages (no particle argument) included, is also printed as a table."""
 import argparse
 import json
 import math
@@ -20,11 +21,13 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-CASE_ORDER = ["BM_NeighbourBuild", "BM_DensityPass", "BM_ForcePass", "BM_FullStep"]
+CASE_ORDER = ["BM_NeighbourBuild", "BM_DensityPass", "BM_DensityCellLoop", "BM_ForcePass",
+              "BM_FullStep"]
 # items_per_second is particles x iterations per second: one iteration is a list build or a
 # pass for the first three cases and a time step for BM_FullStep.
 Y_LABELS = {"BM_NeighbourBuild": "particles per second (list builds)",
             "BM_DensityPass": "particles per second (density passes)",
+            "BM_DensityCellLoop": "particles per second (cell-loop density passes)",
             "BM_ForcePass": "particles per second (force passes)",
             "BM_FullStep": "particle-steps per second"}
 
@@ -124,6 +127,13 @@ def main():
     if not points:
         sys.exit(f"plot_bench: no benchmark with items_per_second in {args.json}")
 
+    with open(args.json) as f:
+        for b in json.load(f).get("benchmarks", []):
+            if b.get("run_type") == "aggregate" and b.get("aggregate_name") != "median":
+                continue
+            rate = b.get("items_per_second")
+            print(f"{b['name']:44s} {b.get('real_time', 0):12.4g} {b.get('time_unit', '')}"
+                  + (f"  {rate:10.4g} items/s" if rate else ""))
     base = args.output or os.path.splitext(args.json)[0]
     fig = plot(context, points, args.title)
     for ext in ("png", "pdf"):

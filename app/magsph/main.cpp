@@ -125,7 +125,7 @@ int cmd_bench(long particles, int steps, int threads, const std::string& json) {
   std::size_t within = 0;
   const double rc2 = q.r_cut * q.r_cut;
   for (std::size_t i = 0; i < sim.particles().size(); ++i)
-    for (const auto j : sim.neighbours().neighbours(i))
+    for (const auto j : sim.neighbours().row(i))
       within += norm2(sim.box().separation(sim.particles().x[i], sim.particles().x[j])) < rc2;
   const double neighbours = 2.0 * static_cast<double>(within) / np;
   const double listed = static_cast<double>(sim.neighbours().pair_count()) / np;

@@ -12,10 +12,21 @@
 namespace magsph {
 namespace {
 
-/// The cell grid covering the particles: cells at least `radius` wide.
+/// Offsets along one direction of the sub-cells around a particle's own: up to five distinct
+/// cell coordinates (offsets -2..2), each with the smallest distance between the two cells
+/// along that direction (0 where the grid is too coarse for it to matter).
+struct Reach {
+  int count = 0;
+  std::array<int, 5> coord{};
+  std::array<double, 5> gap{};
+};
+
+/// The cell grid covering the particles: cells at least radius/2 wide, so that a particle's
+/// neighbours lie in the 5 x 5 x 5 cells around its own, less the corners beyond the radius.
 struct Grid {
   std::array<int, 3> n{1, 1, 1};
-  Vec3 lo{}, inv_size{};
+  std::array<bool, 3> periodic{};
+  Vec3 lo{}, inv_size{}, size{};
 
   int cell_coord(const Vec3& x, int k) const noexcept {
     const int c = static_cast<int>((x[k] - lo[k]) * inv_size[k]);
@@ -25,12 +36,30 @@ struct Grid {
     return static_cast<std::uint32_t>((cell_coord(x, 2) * n[1] + cell_coord(x, 1)) * n[0] +
                                       cell_coord(x, 0));
   }
+  Reach reach(int c, int k) const noexcept {
+    Reach r;
+    for (int o = -2; o <= 2; ++o) {
+      int q = c + o;
+      if (periodic[k])
+        q = ((q % n[k]) + n[k]) % n[k];
+      else if (q < 0 || q >= n[k])
+        continue;
+      if (std::find(r.coord.begin(), r.coord.begin() + r.count, q) != r.coord.begin() + r.count)
+        continue;
+      // With fewer than five cells a coordinate may be reached both ways: no gap then.
+      r.gap[r.count] = n[k] >= 5 ? std::max(std::abs(o) - 1, 0) * size[k] : 0.0;
+      r.coord[r.count++] = q;
+    }
+    return r;
+  }
 };
 
 Grid make_grid(const Box& box, std::span<const Vec3> x, double radius) {
   Grid g;
+  const double width = 0.5 * radius;
   for (int k = 0; k < 3; ++k) {
     double lo = 0.0, extent = box.length()[k];
+    g.periodic[k] = box.periodic(k);
     if (!box.periodic(k)) {
       double mn = std::numeric_limits<double>::max(), mx = std::numeric_limits<double>::lowest();
       for (const auto& p : x)
@@ -40,27 +69,30 @@ Grid make_grid(const Box& box, std::span<const Vec3> x, double radius) {
       lo = mn;
       extent = std::max(mx - mn, radius) * (1.0 + 1e-12) + 1e-300;
     }
-    const double cells = std::floor(extent / radius);
+    const double cells = std::floor(extent / width);
     g.n[k] = static_cast<int>(std::clamp(cells, 1.0, 1024.0));
     g.lo[k] = lo;
     g.inv_size[k] = g.n[k] / extent;
+    g.size[k] = extent / g.n[k];
   }
   return g;
 }
 
-/// The distinct neighbouring cell coordinates of c along one direction.
-int neighbour_coords(int c, int n, bool periodic, std::array<int, 3>& out) {
-  int count = 0;
-  for (int o = -1; o <= 1; ++o) {
-    int q = c + o;
-    if (periodic)
-      q = (q + n) % n;
-    else if (q < 0 || q >= n)
-      continue;
-    if (std::find(out.begin(), out.begin() + count, q) == out.begin() + count)
-      out[count++] = q;
+/// Appends the 16-bit encoding of neighbour j of particle i (j > i).
+std::uint16_t* encode(std::uint16_t* out, std::size_t i, std::uint32_t j) noexcept {
+  const std::size_t delta = j - i;
+  if (delta <= 0xffff) {
+    *out++ = static_cast<std::uint16_t>(delta);
+  } else {
+    *out++ = 0;
+    *out++ = static_cast<std::uint16_t>(j >> 16);
+    *out++ = static_cast<std::uint16_t>(j & 0xffff);
   }
-  return count;
+  return out;
+}
+
+std::size_t encoded_words(std::size_t i, std::uint32_t j) noexcept {
+  return j - i <= 0xffff ? 1 : 3;
 }
 
 } // namespace
@@ -83,81 +115,102 @@ void VerletList::build(std::span<const Vec3> x, int threads, std::span<const Kin
   const Grid g = make_grid(box_, x, r_list);
   const std::size_t n_cells = static_cast<std::size_t>(g.n[0]) * g.n[1] * g.n[2];
 
-  // Counting sort of the particles into cells.
-  cell_of_.resize(n);
-  cell_start_.assign(n_cells + 1, 0);
+  // Counting sort of the particles into cells (build-time arrays, freed on return).
+  std::vector<std::uint32_t> cell_of(n), cell_start(n_cells + 1, 0), cell_particles(n);
   for (std::size_t i = 0; i < n; ++i)
-    ++cell_start_[(cell_of_[i] = g.cell(x[i])) + 1];
+    ++cell_start[(cell_of[i] = g.cell(x[i])) + 1];
   for (std::size_t c = 0; c < n_cells; ++c)
-    cell_start_[c + 1] += cell_start_[c];
-  cell_particles_.resize(n);
+    cell_start[c + 1] += cell_start[c];
   {
-    std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
+    std::vector<std::uint32_t> fill(cell_start.begin(), cell_start.end() - 1);
     for (std::size_t i = 0; i < n; ++i)
-      cell_particles_[fill[cell_of_[i]]++] = std::uint32_t(i);
+      cell_particles[fill[cell_of[i]]++] = std::uint32_t(i);
   }
 
   const double r2 = r_list * r_list;
   // visit(i, f) calls f(j) for every j > i within r_list.
   auto visit = [&](std::size_t i, auto&& f) {
     const Vec3& xi = x[i];
-    std::array<int, 3> cx{}, cy{}, cz{};
-    const int nx = neighbour_coords(g.cell_coord(xi, 0), g.n[0], box_.periodic(0), cx);
-    const int ny = neighbour_coords(g.cell_coord(xi, 1), g.n[1], box_.periodic(1), cy);
-    const int nz = neighbour_coords(g.cell_coord(xi, 2), g.n[2], box_.periodic(2), cz);
-    for (int a = 0; a < nz; ++a)
-      for (int b = 0; b < ny; ++b)
-        for (int c = 0; c < nx; ++c) {
+    const Reach rx = g.reach(g.cell_coord(xi, 0), 0), ry = g.reach(g.cell_coord(xi, 1), 1),
+                rz = g.reach(g.cell_coord(xi, 2), 2);
+    for (int a = 0; a < rz.count; ++a)
+      for (int b = 0; b < ry.count; ++b) {
+        const double gap2 = rz.gap[a] * rz.gap[a] + ry.gap[b] * ry.gap[b];
+        if (gap2 >= r2)
+          continue;
+        for (int c = 0; c < rx.count; ++c) {
+          if (gap2 + rx.gap[c] * rx.gap[c] >= r2)
+            continue;
           const std::size_t cell =
-              (static_cast<std::size_t>(cz[a]) * g.n[1] + cy[b]) * g.n[0] + cx[c];
-          for (std::uint32_t s = cell_start_[cell]; s < cell_start_[cell + 1]; ++s) {
-            const std::uint32_t j = cell_particles_[s];
-            if (j <= i)
-              continue;
-            if (norm2(box_.separation(xi, x[j])) < r2)
+              (static_cast<std::size_t>(rz.coord[a]) * g.n[1] + ry.coord[b]) * g.n[0] + rx.coord[c];
+          for (std::uint32_t s = cell_start[cell]; s < cell_start[cell + 1]; ++s) {
+            const std::uint32_t j = cell_particles[s];
+            if (j > i && norm2(box_.min_image(xi - x[j])) < r2)
               f(j);
           }
         }
+      }
   };
 
-  // Two passes: count each row into offset_[i + 1], then fill the rows.
+  // Pass 1: entries and 16-bit words of each row (words into offset_[i + 1]).
   offset_.resize(n + 1);
   offset_[0] = 0;
-#pragma omp parallel for schedule(dynamic, 256) num_threads(threads)
+  std::vector<std::uint16_t> length(n);
+  bool too_long = false;
+#pragma omp parallel for schedule(dynamic, 256) num_threads(threads) reduction(|| : too_long)
   for (std::size_t i = 0; i < n; ++i) {
-    std::uint32_t c = 0;
-    visit(i, [&](std::uint32_t) { ++c; });
-    offset_[i + 1] = c;
+    std::size_t entries = 0, words = 0;
+    visit(i, [&](std::uint32_t j) { ++entries, words += encoded_words(i, j); });
+    too_long = too_long || entries > 0xffff;
+    length[i] = static_cast<std::uint16_t>(entries);
+    offset_[i + 1] = static_cast<std::uint32_t>(words);
   }
+  if (too_long)
+    throw SetupError("VerletList: a row of more than 65535 neighbours");
   std::uint64_t total = 0;
+  pairs_ = 0, max_row_ = 0;
   for (std::size_t i = 0; i < n; ++i) {
     total += offset_[i + 1];
     if (total >= std::numeric_limits<std::uint32_t>::max())
       throw SetupError("VerletList: too many pairs for 32-bit offsets");
     offset_[i + 1] = static_cast<std::uint32_t>(total);
+    pairs_ += length[i];
+    max_row_ = std::max<std::size_t>(max_row_, length[i]);
   }
+  // Pass 2: each row gathered, ordered (fluid part first, each part ascending, so that the
+  // order does not depend on the cell visits) and encoded.
   index_.resize(total);
-  split_.resize(n);
+  fluid_count_.resize(n);
   const auto is_fluid = [&](std::uint32_t j) { return kind.empty() || kind[j] == Kind::Fluid; };
-#pragma omp parallel for schedule(dynamic, 256) num_threads(threads)
-  for (std::size_t i = 0; i < n; ++i) {
-    std::uint32_t* const first = index_.data() + offset_[i];
-    std::uint32_t* out = first;
-    visit(i, [&](std::uint32_t j) { *out++ = j; });
-    // Fluid part first; each part ascending, so the order does not depend on the cell visits.
-    std::uint32_t* const mid = std::partition(first, out, is_fluid);
-    std::sort(first, mid);
-    std::sort(mid, out);
-    split_[i] = static_cast<std::uint32_t>(mid - index_.data());
+#pragma omp parallel num_threads(threads)
+  {
+    std::vector<std::uint32_t> row(max_row_);
+#pragma omp for schedule(dynamic, 256)
+    for (std::size_t i = 0; i < n; ++i) {
+      std::uint32_t* out = row.data();
+      visit(i, [&](std::uint32_t j) { *out++ = j; });
+      std::uint32_t* const mid = std::partition(row.data(), out, is_fluid);
+      std::sort(row.data(), mid);
+      std::sort(mid, out);
+      fluid_count_[i] = static_cast<std::uint16_t>(mid - row.data());
+      std::uint16_t* w = index_.data() + offset_[i];
+      for (const std::uint32_t* j = row.data(); j != out; ++j)
+        w = encode(w, i, *j);
+    }
   }
   split_by_kind_ = !kind.empty();
   moved_ = 0.0;
   ++builds_;
 }
 
+std::vector<std::uint32_t> VerletList::row(std::size_t i) const {
+  std::vector<std::uint32_t> out(max_row_);
+  out.resize(decode_row(i, out.data()));
+  return out;
+}
+
 std::size_t VerletList::bytes() const noexcept {
-  const auto b = [](const std::vector<std::uint32_t>& v) { return v.capacity() * 4; };
-  return b(offset_) + b(index_) + b(split_) + b(cell_start_) + b(cell_particles_) + b(cell_of_);
+  return offset_.capacity() * 4 + index_.capacity() * 2 + fluid_count_.capacity() * 2;
 }
 
 } // namespace magsph

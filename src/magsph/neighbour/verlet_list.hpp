@@ -3,10 +3,13 @@
 /// Half neighbour list (each pair once, j > i) in compressed-row form, built from a cell grid
 /// at radius r_cut + skin and reused until some particle may have moved by more than skin/2.
 /// Works for boxes only a few r_cut wide: neighbour cells are visited once each even when a
-/// periodic direction has fewer than three cells, and pairs use the minimum image.
+/// periodic direction has few cells, and pairs use the minimum image.
 /// Given the particles' kinds, each row lists its fluid neighbours first and its boundary
 /// neighbours after them, each part in ascending order, so that the fluid-fluid pairs of the
 /// force pass run as one branch-free (vectorised) loop.
+/// Storage: each entry is j - i in 16 bits; a neighbour 65536 or more slots away (rare once
+/// the particles are in Morton order) takes an escape 0 and the index in two more 16-bit
+/// words. About 2 bytes an entry instead of 4; decode_row() expands a row for the passes.
 
 #include <cstdint>
 #include <span>
@@ -32,21 +35,35 @@ public:
   void note_displacement(double distance) noexcept { moved_ += distance; }
   bool stale() const noexcept { return moved_ > 0.5 * skin_; }
 
-  /// Neighbours j > i of particle i, within cutoff + skin at the last build.
-  std::span<const std::uint32_t> neighbours(std::size_t i) const noexcept {
-    return {index_.data() + offset_[i], index_.data() + offset_[i + 1]};
+  /// Writes the neighbours j > i of particle i (within cutoff + skin at the last build) to
+  /// \p out, which holds at least max_row() entries: the fluid_count(i) fluid neighbours
+  /// first, then the boundary ones. Returns the row's length.
+  std::size_t decode_row(std::size_t i, std::uint32_t* out) const noexcept {
+    const std::uint16_t* u = index_.data() + offset_[i];
+    const std::uint16_t* const end = index_.data() + offset_[i + 1];
+    std::size_t m = 0;
+    const auto base = static_cast<std::uint32_t>(i);
+    while (u != end) {
+      const std::uint16_t delta = *u++;
+      if (delta != 0) {
+        out[m++] = base + delta;
+      } else { // escape: the index in two words, high first
+        out[m++] = static_cast<std::uint32_t>(u[0]) << 16 | u[1];
+        u += 2;
+      }
+    }
+    return m;
   }
-  /// The fluid part of row i, then the boundary part: together neighbours(i).
-  std::span<const std::uint32_t> fluid_neighbours(std::size_t i) const noexcept {
-    return {index_.data() + offset_[i], index_.data() + split_[i]};
-  }
-  std::span<const std::uint32_t> boundary_neighbours(std::size_t i) const noexcept {
-    return {index_.data() + split_[i], index_.data() + offset_[i + 1]};
-  }
+  /// Row i decoded into a new vector (tests, diagnostics; the passes use decode_row).
+  std::vector<std::uint32_t> row(std::size_t i) const;
+  /// Number of fluid neighbours at the head of row i.
+  std::size_t fluid_count(std::size_t i) const noexcept { return fluid_count_[i]; }
+  /// The longest row.
+  std::size_t max_row() const noexcept { return max_row_; }
   /// Whether the last build was given the kinds (otherwise every row is all "fluid").
   bool split_by_kind() const noexcept { return split_by_kind_; }
   std::size_t size() const noexcept { return offset_.empty() ? 0 : offset_.size() - 1; }
-  std::size_t pair_count() const noexcept { return index_.size(); }
+  std::size_t pair_count() const noexcept { return pairs_; }
   double cutoff() const noexcept { return cutoff_; }
   double radius() const noexcept { return cutoff_ + skin_; }
   std::int64_t builds() const noexcept { return builds_; }
@@ -58,10 +75,10 @@ private:
   double moved_ = 0.0;
   bool split_by_kind_ = false;
   std::int64_t builds_ = 0;
-  std::vector<std::uint32_t> offset_; ///< size N+1
-  std::vector<std::uint32_t> index_;  ///< neighbour indices
-  std::vector<std::uint32_t> split_;  ///< start of the boundary part of each row
-  std::vector<std::uint32_t> cell_start_, cell_particles_, cell_of_;
+  std::size_t pairs_ = 0, max_row_ = 0;
+  std::vector<std::uint32_t> offset_;      ///< size N+1, in 16-bit words
+  std::vector<std::uint16_t> index_;       ///< encoded rows
+  std::vector<std::uint16_t> fluid_count_; ///< fluid neighbours at the head of each row
 };
 
 } // namespace magsph

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "magsph/core/error.hpp"
 
@@ -112,10 +113,12 @@ void SphFluid::compute_density(const VerletList& list, ParticleStore& s,
 #pragma omp parallel num_threads(scratch.threads())
   {
     double* out = scratch.scalar(omp_get_thread_num(), d);
+    std::vector<std::uint32_t> row(list.max_row());
 #pragma omp for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
       const Vec3 xi = x[i];
-      const double di = density_row(box_, kernel_, xi, list.neighbours(i), x, out);
+      const std::size_t m = list.decode_row(i, row.data());
+      const double di = density_row(box_, kernel_, xi, {row.data(), m}, x, out);
       out[i] += di;
     }
     reduce_into(scratch.scalars(), d, n);
@@ -176,16 +179,19 @@ void SphFluid::compute_forces(const VerletList& list, std::span<const BodyGeomet
 #pragma omp parallel num_threads(scratch.threads())
   {
     Vec3* out = scratch.vector(omp_get_thread_num(), a);
+    std::vector<std::uint32_t> row(list.max_row());
 #pragma omp for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
       const Vec3 xi = x[i];
       const bool fluid_i = kind[i] == Kind::Fluid;
       const double inv_di2 = inv_d2[i];
-      Vec3 fi = fluid_i ? fluid_row(c, i, list.fluid_neighbours(i), x, v, p, inv_d2, out) : Vec3{};
+      const std::size_t m = list.decode_row(i, row.data());
+      const std::size_t m_fluid = fluid_i ? list.fluid_count(i) : 0;
+      Vec3 fi = fluid_i ? fluid_row(c, i, {row.data(), m_fluid}, x, v, p, inv_d2, out) : Vec3{};
       // Pairs with a boundary particle on either side: Morris no-slip, or the background
       // pressure between two bodies.
-      const auto rest = fluid_i ? list.boundary_neighbours(i) : list.neighbours(i);
-      for (const std::uint32_t j : rest) {
+      for (std::size_t k = m_fluid; k < m; ++k) {
+        const std::uint32_t j = row[k];
         const Vec3 rij = box_.separation(xi, x[j]);
         const double r2 = norm2(rij);
         if (r2 >= rc2 || r2 == 0.0)

@@ -72,7 +72,7 @@ double fraction_near(const Box& box, const std::vector<Vec3>& x) {
   list.build(x, 1);
   std::size_t near = 0;
   for (std::size_t i = 0; i < list.size(); ++i)
-    for (const std::uint32_t j : list.neighbours(i))
+    for (const std::uint32_t j : list.row(i))
       near += j - i < 256;
   return static_cast<double>(near) / static_cast<double>(list.pair_count());
 }

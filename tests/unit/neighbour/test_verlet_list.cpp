@@ -25,7 +25,7 @@ Pairs brute_force(const Box& box, const std::vector<Vec3>& x, double r) {
 Pairs listed(const VerletList& list) {
   Pairs out;
   for (std::uint32_t i = 0; i < list.size(); ++i)
-    for (std::uint32_t j : list.neighbours(i)) {
+    for (std::uint32_t j : list.row(i)) {
       EXPECT_GT(j, i);
       out.insert({i, j});
     }
@@ -87,8 +87,9 @@ TEST(VerletList, RowsListFluidNeighboursFirstThenBoundaryOnesEachAscending) {
   EXPECT_EQ(listed(list), brute_force(box, x, 1.0));
   std::size_t boundary_entries = 0;
   for (std::size_t i = 0; i < list.size(); ++i) {
-    const auto fluid = list.fluid_neighbours(i), boundary = list.boundary_neighbours(i);
-    EXPECT_EQ(fluid.size() + boundary.size(), list.neighbours(i).size());
+    const auto row = list.row(i);
+    const auto split = row.begin() + static_cast<std::ptrdiff_t>(list.fluid_count(i));
+    const std::vector<std::uint32_t> fluid(row.begin(), split), boundary(split, row.end());
     EXPECT_TRUE(std::is_sorted(fluid.begin(), fluid.end()));
     EXPECT_TRUE(std::is_sorted(boundary.begin(), boundary.end()));
     for (const std::uint32_t j : fluid)
@@ -100,6 +101,26 @@ TEST(VerletList, RowsListFluidNeighboursFirstThenBoundaryOnesEachAscending) {
   EXPECT_GT(boundary_entries, list.pair_count() / 4); // a third of the particles are boundary
   list.build(x);
   EXPECT_FALSE(list.split_by_kind());
+}
+
+TEST(VerletList, NeighboursMoreThan65535SlotsAwayAreStoredInFull) {
+  // 70,000 isolated particles 2 apart, and one more, beside particle 0 and beside the
+  // periodic image of particle 1: their rows need the escaped 32-bit entries.
+  const Box box({84.0, 84.0, 80.0}, {true, true, true});
+  std::vector<Vec3> x;
+  for (int k = 0; k < 40; ++k)
+    for (int j = 0; j < 42; ++j)
+      for (int i = 0; i < 42; ++i)
+        x.push_back({2.0 * i + 0.5, 2.0 * j + 0.5, 2.0 * k + 0.5});
+  x.push_back({0.9, 0.5, 0.5});  // 0.4 from particle 0
+  x.push_back({83.9, 0.5, 0.5}); // 0.6 from particle 0 across the periodic face
+  VerletList list(box, 0.7, 0.0);
+  list.build(x, 2);
+  const auto last = static_cast<std::uint32_t>(x.size() - 1);
+  EXPECT_EQ(list.row(0), (std::vector<std::uint32_t>{last - 1, last}));
+  EXPECT_EQ(list.pair_count(), 2u); // the two new ones are 1.0 apart, beyond the radius
+  EXPECT_EQ(list.row(last - 1), std::vector<std::uint32_t>{});
+  EXPECT_LT(list.bytes(), x.size() * 9); // 4 + 2 + 2 bytes a row, and the entries
 }
 
 TEST(VerletList, StaleOnceDisplacementPassesHalfTheSkin) {
