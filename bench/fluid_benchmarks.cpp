@@ -99,6 +99,18 @@ void BM_FullStep(benchmark::State& st) {
       static_cast<double>(sim.neighbours().builds() - builds), benchmark::Counter::kAvgIterations);
 }
 
+/// Simulation::reorder: the Morton sort, the permutation of every particle array and the
+/// list rebuild it forces (done every neighbour.reorder_every steps).
+void BM_Reorder(benchmark::State& st) {
+  const SimulationParams p = reference_params(st.range(0), thread_arg(st));
+  Simulation sim(p, reference_state(p, derive(p), kJitterOverDx));
+  for (auto _ : st) {
+    sim.reorder();
+    benchmark::ClobberMemory();
+  }
+  report(st, sim.particles().size(), sim.threads(), sim.neighbours().pair_count(), sim.bytes());
+}
+
 void add_args(benchmark::internal::Benchmark* b, std::initializer_list<std::int64_t> sizes) {
   for (const std::int64_t n : sizes)
     for (const std::int64_t t : {1, 2})
@@ -118,6 +130,7 @@ BENCHMARK(BM_DensityPass)->Apply(standard_sizes);
 BENCHMARK(BM_DensityCellLoop)->Apply(standard_sizes);
 BENCHMARK(BM_ForcePass)->Apply(standard_sizes);
 BENCHMARK(BM_FullStep)->Apply(standard_sizes);
+BENCHMARK(BM_Reorder)->Apply(standard_sizes);
 
 BENCHMARK(BM_NeighbourBuild)->Apply(large_sizes);
 BENCHMARK(BM_DensityPass)->Apply(large_sizes);

@@ -165,7 +165,7 @@ struct NeighbourParams {
   double skin_over_dx = 0.15; ///< Verlet skin in units of dx (0 rebuilds every step)
   /// Steps between reorderings of the particles along a space-filling curve (0: never). At
   /// fixed step numbers, so that a resumed run reorders where the uninterrupted one did.
-  std::int64_t reorder_every = 100;
+  std::int64_t reorder_every = 1000;
 };
 
 /// Diagnostics and output schedule.

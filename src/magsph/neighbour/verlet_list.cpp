@@ -78,7 +78,7 @@ Grid make_grid(const Box& box, std::span<const Vec3> x, double radius) {
   return g;
 }
 
-/// Appends the 16-bit encoding of neighbour j of particle i (j > i).
+/// Writes the 16-bit encoding of neighbour j of particle i (j > i) at out.
 std::uint16_t* encode(std::uint16_t* out, std::size_t i, std::uint32_t j) noexcept {
   const std::size_t delta = j - i;
   if (delta <= 0xffff) {
@@ -152,52 +152,59 @@ void VerletList::build(std::span<const Vec3> x, int threads, std::span<const Kin
       }
   };
 
-  // Pass 1: entries and 16-bit words of each row (words into offset_[i + 1]).
+  // One pass: each thread takes a contiguous block of rows, gathers each row, orders it
+  // (fluid part first, each part ascending, so that the order does not depend on the cell
+  // visits) and encodes it into a buffer of its own; the buffers are then concatenated.
   offset_.resize(n + 1);
   offset_[0] = 0;
-  std::vector<std::uint16_t> length(n);
-  bool too_long = false;
-#pragma omp parallel for schedule(dynamic, 256) num_threads(threads) reduction(|| : too_long)
-  for (std::size_t i = 0; i < n; ++i) {
-    std::size_t entries = 0, words = 0;
-    visit(i, [&](std::uint32_t j) { ++entries, words += encoded_words(i, j); });
-    too_long = too_long || entries > 0xffff;
-    length[i] = static_cast<std::uint16_t>(entries);
-    offset_[i + 1] = static_cast<std::uint32_t>(words);
-  }
-  if (too_long)
-    throw SetupError("VerletList: a row of more than 65535 neighbours");
-  std::uint64_t total = 0;
-  pairs_ = 0, max_row_ = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    total += offset_[i + 1];
-    if (total >= std::numeric_limits<std::uint32_t>::max())
-      throw SetupError("VerletList: too many pairs for 32-bit offsets");
-    offset_[i + 1] = static_cast<std::uint32_t>(total);
-    pairs_ += length[i];
-    max_row_ = std::max<std::size_t>(max_row_, length[i]);
-  }
-  // Pass 2: each row gathered, ordered (fluid part first, each part ascending, so that the
-  // order does not depend on the cell visits) and encoded.
-  index_.resize(total);
   fluid_count_.resize(n);
   const auto is_fluid = [&](std::uint32_t j) { return kind.empty() || kind[j] == Kind::Fluid; };
-#pragma omp parallel num_threads(threads)
+  std::vector<std::vector<std::uint16_t>> words(static_cast<std::size_t>(threads));
+  std::vector<std::size_t> block(static_cast<std::size_t>(threads) + 1, n);
+  std::size_t pairs = 0, longest = 0;
+#pragma omp parallel num_threads(threads) reduction(+ : pairs) reduction(max : longest)
   {
-    std::vector<std::uint32_t> row(max_row_);
-#pragma omp for schedule(dynamic, 256)
-    for (std::size_t i = 0; i < n; ++i) {
-      std::uint32_t* out = row.data();
-      visit(i, [&](std::uint32_t j) { *out++ = j; });
-      std::uint32_t* const mid = std::partition(row.data(), out, is_fluid);
-      std::sort(row.data(), mid);
-      std::sort(mid, out);
-      fluid_count_[i] = static_cast<std::uint16_t>(mid - row.data());
-      std::uint16_t* w = index_.data() + offset_[i];
-      for (const std::uint32_t* j = row.data(); j != out; ++j)
-        w = encode(w, i, *j);
+    const auto t = static_cast<std::size_t>(omp_get_thread_num());
+    const auto nt = static_cast<std::size_t>(omp_get_num_threads());
+    const std::size_t lo = n * t / nt, hi = n * (t + 1) / nt;
+    block[t] = lo;
+    std::vector<std::uint16_t>& w = words[t];
+    w.reserve((hi - lo) * 64);
+    std::vector<std::uint32_t> row;
+    for (std::size_t i = lo; i < hi; ++i) {
+      row.clear();
+      visit(i, [&](std::uint32_t j) { row.push_back(j); });
+      const auto mid = std::partition(row.begin(), row.end(), is_fluid);
+      std::sort(row.begin(), mid);
+      std::sort(mid, row.end());
+      fluid_count_[i] = static_cast<std::uint16_t>(mid - row.begin()); // checked below
+      for (const std::uint32_t j : row) {
+        const std::size_t at = w.size();
+        w.resize(at + encoded_words(i, j));
+        encode(w.data() + at, i, j);
+      }
+      offset_[i + 1] = static_cast<std::uint32_t>(w.size()); // the total is checked below
+      pairs += row.size();
+      longest = std::max(longest, row.size());
     }
   }
+  if (longest > 0xffff)
+    throw SetupError("VerletList: a row of more than 65535 neighbours");
+  std::uint64_t total = 0;
+  for (std::size_t t = 0; t < words.size(); ++t) {
+    // Thread t's row ends are offsets into its own buffer; shift them by what precedes it.
+    if (total + words[t].size() >= std::numeric_limits<std::uint32_t>::max())
+      throw SetupError("VerletList: too many pairs for 32-bit offsets");
+    for (std::size_t i = block[t]; i < block[t + 1]; ++i)
+      offset_[i + 1] += static_cast<std::uint32_t>(total);
+    total += words[t].size();
+  }
+  index_.resize(total);
+#pragma omp parallel for schedule(static) num_threads(threads)
+  for (std::size_t t = 0; t < words.size(); ++t)
+    std::copy(words[t].begin(), words[t].end(),
+              index_.begin() + (block[t] == 0 ? 0 : offset_[block[t]]));
+  pairs_ = pairs, max_row_ = longest;
   split_by_kind_ = !kind.empty();
   moved_ = 0.0;
   ++builds_;
