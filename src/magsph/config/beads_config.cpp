@@ -72,14 +72,9 @@ void add_random_chains(Section& s, SimulationParams& p, int first_chain,
   for (std::size_t k = 0; k < chains.size(); ++k) {
     const ChainSpec& c = chains[k];
     const int id = kChainGroupBase + first_chain + static_cast<int>(k);
-    const std::vector<Vec3> centres = chain_bead_centres(c);
-    for (int i = 0; i < c.count; ++i) {
-      BeadSpec b;
-      b.center = centres[i];
-      b.radius = c.radius;
-      b.rigid_group = c.rigid ? id : -1;
-      b.chain = id;
-      p.beads.beads.push_back(b);
+    const std::vector<BeadSpec> beads = chain_beads(c, id);
+    for (std::size_t i = 0; i < beads.size(); ++i) {
+      p.beads.beads.push_back(beads[i]);
       origins.push_back({&s, fmt::format("{} chain {} bead {}", s.path(), k, i), true});
     }
   }
@@ -133,15 +128,9 @@ void read_beads(Section& root, SimulationParams& p) {
       continue;
     }
     c.direction = c.direction * (1.0 / len);
-    const std::vector<Vec3> centres = chain_bead_centres(c);
-    for (int i = 0; i < c.count; ++i) {
-      BeadSpec b;
-      b.center = centres[i];
-      b.radius = c.radius;
-      b.motion = c.motion;
-      b.rigid_group = c.rigid ? kChainGroupBase + static_cast<int>(k) : -1;
-      b.chain = kChainGroupBase + static_cast<int>(k);
-      out.beads.push_back(b);
+    const std::vector<BeadSpec> members = chain_beads(c, kChainGroupBase + static_cast<int>(k));
+    for (std::size_t i = 0; i < members.size(); ++i) {
+      out.beads.push_back(members[i]);
       origins.push_back({&s, fmt::format("{} bead {}", s.path(), i),
                          !s.failed("center") && !s.failed("radius") && !s.failed("spacing")});
     }

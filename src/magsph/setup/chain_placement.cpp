@@ -6,6 +6,7 @@
 #include <numbers>
 #include <random>
 
+#include "magsph/core/box.hpp"
 #include "magsph/core/error.hpp"
 
 namespace magsph {
@@ -37,37 +38,29 @@ Vec3 random_direction(RandomChainsSpec::Orientation o, std::mt19937_64& rng) {
   return {r * std::cos(phi), r * std::sin(phi), z};
 }
 
-struct Geometry {
-  Vec3 l;
-  bool walls;
-  double separation(const Vec3& a, const Vec3& b, int k) const {
-    const double d = a[k] - b[k];
-    return k == 2 && walls ? d : d - l[k] * std::nearbyint(d / l[k]);
-  }
-  double distance(const Vec3& a, const Vec3& b) const {
-    double d2 = 0.0;
-    for (int k = 0; k < 3; ++k) {
-      const double d = separation(a, b, k);
-      d2 += d * d;
-    }
-    return std::sqrt(d2);
-  }
-};
+/// The box the chains go into: periodic in x and y, and in z unless there are walls.
+Box placement_box(const BoxParams& box) {
+  return Box({box.lx, box.ly, box.lz}, {true, true, box.kind != BoxParams::Kind::Walls});
+}
 
-bool fits(const std::vector<Vec3>& chain, const std::vector<Vec3>& placed, const Geometry& g,
-          double a, double clearance) {
+double distance(const Box& box, const Vec3& a, const Vec3& b) {
+  return norm(box.min_image(a - b));
+}
+
+bool fits(const std::vector<Vec3>& chain, const std::vector<Vec3>& placed, const Box& g, double a,
+          double clearance) {
   const double contact = 2.0 * a + clearance;
   for (const Vec3& b : chain) {
-    if (g.walls && (b.z - a < clearance || b.z + a > g.l.z - clearance))
+    if (!g.periodic(2) && (b.z - a < clearance || b.z + a > g.length().z - clearance))
       return false;
     for (const Vec3& other : placed)
-      if (g.distance(b, other) < contact)
+      if (distance(g, b, other) < contact)
         return false;
   }
   // Its own periodic images: a pair whose nearest image is nearer than the pair itself.
   for (std::size_t i = 0; i < chain.size(); ++i)
     for (std::size_t j = 0; j < i; ++j) {
-      const double image = g.distance(chain[i], chain[j]);
+      const double image = distance(g, chain[i], chain[j]);
       if (image < norm(chain[i] - chain[j]) - 1e-9 * a && image < contact)
         return false;
     }
@@ -83,8 +76,22 @@ std::vector<Vec3> chain_bead_centres(const ChainSpec& c) {
   return out;
 }
 
+std::vector<BeadSpec> chain_beads(const ChainSpec& c, int id) {
+  std::vector<BeadSpec> out;
+  for (const Vec3& centre : chain_bead_centres(c)) {
+    BeadSpec b;
+    b.center = centre;
+    b.radius = c.radius;
+    b.motion = c.motion;
+    b.rigid_group = c.rigid ? id : -1;
+    b.chain = id;
+    out.push_back(b);
+  }
+  return out;
+}
+
 std::vector<ChainSpec> place_random_chains(const RandomChainsSpec& spec, const BoxParams& box) {
-  const Geometry g{{box.lx, box.ly, box.lz}, box.kind == BoxParams::Kind::Walls};
+  const Box g = placement_box(box);
   const double a = spec.radius, clearance = spec.clearance * spec.radius;
   std::mt19937_64 rng(spec.seed);
   std::vector<ChainSpec> chains;
@@ -97,7 +104,8 @@ std::vector<ChainSpec> place_random_chains(const RandomChainsSpec& spec, const B
       c.spacing = spec.spacing;
       c.radius = spec.radius;
       c.rigid = spec.rigid;
-      c.center = {uniform(rng) * g.l.x, uniform(rng) * g.l.y, uniform(rng) * g.l.z};
+      const Vec3& l = g.length();
+      c.center = {uniform(rng) * l.x, uniform(rng) * l.y, uniform(rng) * l.z};
       c.direction = random_direction(spec.orientation, rng);
       std::vector<Vec3> beads = chain_bead_centres(c);
       if (!fits(beads, placed, g, a, clearance))

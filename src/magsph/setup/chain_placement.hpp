@@ -31,6 +31,10 @@ struct RandomChainsSpec {
 /// centred on center.
 std::vector<Vec3> chain_bead_centres(const ChainSpec& chain);
 
+/// The beads of a chain, in order: its centres, radius and motion, magnetic chain \p id, and
+/// rigid group \p id when the chain is rigid.
+std::vector<BeadSpec> chain_beads(const ChainSpec& chain, int id);
+
 /// The chains, in placement order (chain centres uniform in the box; beads may lie across a
 /// periodic boundary).
 /// Throws SetupError naming the chain that did not fit.

@@ -112,5 +112,27 @@ TEST(ChainPlacement, OrientationsFollowTheRequestedPlane) {
   EXPECT_TRUE(off_plane);
 }
 
+TEST(ChainPlacement, ChainBeadsCarryTheChainsRadiusMotionAndIds) {
+  ChainSpec c;
+  c.count = 3;
+  c.center = {5.0, 2.0, 4.0};
+  c.direction = {0.0, 0.0, 1.0};
+  c.spacing = 2.5;
+  c.radius = 1.2;
+  c.motion = Motion::Fixed;
+  const std::vector<BeadSpec> loose = chain_beads(c, 7);
+  ASSERT_EQ(loose.size(), 3u);
+  for (std::size_t i = 0; i < loose.size(); ++i) {
+    EXPECT_EQ(loose[i].center.z, 4.0 + 2.5 * (static_cast<double>(i) - 1.0));
+    EXPECT_EQ(loose[i].radius, 1.2);
+    EXPECT_EQ(loose[i].motion, Motion::Fixed);
+    EXPECT_EQ(loose[i].chain, 7);
+    EXPECT_EQ(loose[i].rigid_group, -1);
+  }
+  c.rigid = true;
+  for (const BeadSpec& b : chain_beads(c, 9))
+    EXPECT_EQ(b.rigid_group, 9);
+}
+
 } // namespace
 } // namespace magsph
