@@ -110,8 +110,9 @@ int cmd_check(const std::string& config, const std::vector<std::string>& sets) {
   return 0;
 }
 
-int cmd_bench(long particles, int steps, int threads, const std::string& json) {
-  const SimulationParams p = reference_params(particles, threads);
+int cmd_bench(long particles, int steps, int threads, const std::string& json, bool isotropic) {
+  SimulationParams p = reference_params(particles, threads);
+  p.fluid.isotropic_viscosity = isotropic;
   const DerivedQuantities q = derive(p);
   Simulation sim(p, reference_state(p, q, 0.0));
   sim.advance(3); // warm-up
@@ -135,6 +136,8 @@ int cmd_bench(long particles, int steps, int threads, const std::string& json) {
              sim.particles().size(), std::lround(std::cbrt(np)));
   fmt::print("  time step               {:.6g}\n", sim.dt());
   fmt::print("  threads                 {}\n", sim.threads());
+  if (isotropic)
+    fmt::print("  viscous term            isotropic (fluid.isotropic_viscosity)\n");
   fmt::print("  steps timed             {} (list rebuilt {} times)\n", steps,
              sim.neighbours().builds() - builds0);
   fmt::print("  neighbours per particle {:.1f} within r_cut ({:.1f} half-list entries with skin)\n",
@@ -227,6 +230,9 @@ int main(int argc, char** argv) {
   bench->add_option("--threads", threads, "OpenMP threads (0: default)")
       ->check(CLI::Range(0, 1024));
   bench->add_option("--json", json, "also write the figures as JSON to this file");
+  bool bench_isotropic = false;
+  bench->add_flag("--isotropic-viscosity", bench_isotropic,
+                  "time the fluid with fluid.isotropic_viscosity = true");
   std::string bench_case = "fluid";
   bench
       ->add_option("--case", bench_case,
@@ -262,7 +268,7 @@ int main(int argc, char** argv) {
       return cmd_sweep(sweep_file, jobs, dry_run);
     if (*bench)
       return bench_case == "chain" ? cmd_bench_chain(steps, threads)
-                                   : cmd_bench(particles, steps, threads, json);
+                                   : cmd_bench(particles, steps, threads, json, bench_isotropic);
   } catch (const ConfigError& e) {
     std::cerr << "error: " << e.what() << '\n';
     return 2;

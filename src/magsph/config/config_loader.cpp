@@ -203,6 +203,7 @@ SimulationParams read_params(ConfigReader& reader) {
   f.max_mach = fluid.get("max_mach", f.max_mach, in_range(0.0, 0.5, kOpen));
   f.lattice_viscosity_correction =
       fluid.get("lattice_viscosity_correction", f.lattice_viscosity_correction);
+  f.isotropic_viscosity = fluid.get("isotropic_viscosity", f.isotropic_viscosity);
   f.no_slip_max_ratio =
       fluid.get("no_slip_max_ratio", f.no_slip_max_ratio, in_range(0.0, 100.0, kOpen));
   f.no_slip_rigid = fluid.get("no_slip_rigid", f.no_slip_rigid);
@@ -361,6 +362,8 @@ std::string to_toml(const SimulationParams& p) {
   w.key("lattice_viscosity_correction",
         std::string(p.fluid.lattice_viscosity_correction ? "true" : "false"),
         "scale the viscous term so the lattice shear viscosity is eta0");
+  w.key("isotropic_viscosity", std::string(p.fluid.isotropic_viscosity ? "true" : "false"),
+        "weight the viscous term so the lattice's shear viscosity is isotropic");
   w.key("no_slip_max_ratio", p.fluid.no_slip_max_ratio,
         "cap of d_j/d_i in the Morris no-slip velocity, in (0, 100]");
   w.key("no_slip_rigid", std::string(p.fluid.no_slip_rigid ? "true" : "false"),

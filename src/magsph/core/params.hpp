@@ -39,6 +39,10 @@ struct FluidParams {
   /// (0.882 at h = dx), so that the SPH shear viscosity of the lattice equals eta0
   /// (docs/MODEL.md, "Lattice viscosity"). false: the literal eq. (1).
   bool lattice_viscosity_correction = true;
+  /// Weight the viscous pair term by 1 + w K4(e_ij), the cubic harmonic, with w chosen so that
+  /// the lattice at rest has the same shear viscosity along its axes and its diagonals (the
+  /// literal eq. (1) at h = dx: 34% apart); docs/MODEL.md, "Lattice anisotropy".
+  bool isotropic_viscosity = false;
   /// Cap of d_j/d_i in the Morris no-slip velocity. DESIGN.md §1 proposes 0.5; with it the
   /// walls slip by O(dx) (1.6% of U at Lz/dx = 20), with 1.0 by 0.05% (docs/MODEL.md).
   double no_slip_max_ratio = 1.0;

@@ -131,6 +131,8 @@ std::string describe(const SimulationParams& p, const DerivedQuantities& q, int 
   line("EOS p0 = rho0 c_s^2 / gamma", num(q.p0), "M L^-1 T^-2");
   line("lattice shear moment", num(q.lattice_shear_moment));
   line("viscous coefficient factor", num(q.viscosity_factor));
+  if (p.fluid.isotropic_viscosity)
+    line("viscous isotropy weight w", num(q.isotropy_weight));
   s += "flow\n";
   if (walls)
     line("wall speed U = gamma_dot Lz / 2", num(q.wall_speed), "L T^-1");

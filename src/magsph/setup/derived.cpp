@@ -1,10 +1,12 @@
 #include "magsph/setup/derived.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
 #include "magsph/core/error.hpp"
+#include "magsph/sph/cubic_harmonic.hpp"
 #include "magsph/sph/quintic_kernel.hpp"
 
 namespace magsph {
@@ -13,7 +15,7 @@ int wall_layer_count(double r_cut, double dx) {
   return static_cast<int>(std::ceil(2.0 * r_cut / dx - 1e-9));
 }
 
-double lattice_shear_moment(double h_over_dx, bool sliding) {
+double lattice_shear_moment(double h_over_dx, bool sliding, double isotropy_weight) {
   const QuinticKernel w(h_over_dx); // lengths in units of dx
   const int n = static_cast<int>(std::ceil(w.cutoff())) + 1;
   const int offsets = sliding ? 32 : 1;
@@ -26,16 +28,57 @@ double lattice_shear_moment(double h_over_dx, bool sliding) {
       for (int j = -n; j <= n; ++j)
         for (int k = -n; k <= n; ++k) {
           const double x = i + k * shift;
-          const double r = std::sqrt(x * x + double(j * j + k * k));
+          const double r2 = x * x + double(j * j + k * k);
+          const double r = std::sqrt(r2);
           if (r >= w.cutoff())
             continue;
           density += w.value(r);
           if (r > 0.0)
-            moment += w.derivative(r) * x * x * double(k * k) / (r * r * r);
+            moment += (1.0 + isotropy_weight * cubic_harmonic(x, j, k, 1.0 / r2)) *
+                      w.derivative(r) * x * x * double(k * k) / (r * r * r);
         }
     mean += -5.0 * moment / (density * density);
   }
   return mean / offsets;
+}
+
+namespace {
+
+/// Fourth kernel moments of the lattice at rest with the pair weight 1 + weight K4(e):
+/// {sum K x^4, sum K x^2 z^2, sum K K4 x^4, sum K K4 x^2 z^2} with K = W'(r)/r^3.
+std::array<double, 4> lattice_fourth_moments(double h_over_dx) {
+  const QuinticKernel w(h_over_dx); // lengths in units of dx
+  const int n = static_cast<int>(std::ceil(w.cutoff()));
+  std::array<double, 4> m{};
+  for (int i = -n; i <= n; ++i)
+    for (int j = -n; j <= n; ++j)
+      for (int k = -n; k <= n; ++k) {
+        const double r2 = double(i * i + j * j + k * k);
+        const double r = std::sqrt(r2);
+        if (r == 0.0 || r >= w.cutoff())
+          continue;
+        const double kr = w.derivative(r) / (r * r * r);
+        const double c4 = cubic_harmonic(i, j, k, 1.0 / r2);
+        const double x4 = double(i * i) * double(i * i), x2z2 = double(i * i) * double(k * k);
+        m[0] += kr * x4, m[1] += kr * x2z2, m[2] += kr * c4 * x4, m[3] += kr * c4 * x2z2;
+      }
+  return m;
+}
+
+} // namespace
+
+double lattice_isotropy_weight(double h_over_dx) {
+  const auto m = lattice_fourth_moments(h_over_dx);
+  // Isotropy of the weighted fourth moment: sum K w x^4 = 3 sum K w x^2 z^2.
+  return -(m[0] - 3.0 * m[1]) / (m[2] - 3.0 * m[3]);
+}
+
+double lattice_shear_anisotropy(double h_over_dx, double isotropy_weight) {
+  const auto m = lattice_fourth_moments(h_over_dx);
+  const double x4 = m[0] + isotropy_weight * m[2], x2z2 = m[1] + isotropy_weight * m[3];
+  // M_abcd = lambda (dd + dd + dd) + mu delta_abcd: lambda = x2z2, mu = x4 - 3 x2z2. A shear
+  // wave along a face diagonal decays at lambda + mu/2, one along an axis at lambda.
+  return 1.0 + 0.5 * (x4 - 3.0 * x2z2) / x2z2;
 }
 
 double lattice_number_density(double h_over_dx) {
@@ -83,7 +126,8 @@ DerivedQuantities derive(const SimulationParams& p) {
   q.viscous_compressibility =
       f.eta0 * q.reference_velocity / (f.rho0 * q.h * q.sound_speed * q.sound_speed);
   q.viscous_time = p.box.lz * p.box.lz / nu;
-  q.lattice_shear_moment = lattice_shear_moment(f.h_over_dx);
+  q.isotropy_weight = f.isotropic_viscosity ? lattice_isotropy_weight(f.h_over_dx) : 0.0;
+  q.lattice_shear_moment = lattice_shear_moment(f.h_over_dx, true, q.isotropy_weight);
   q.viscosity_factor = f.lattice_viscosity_correction ? 1.0 / q.lattice_shear_moment : 1.0;
   q.reynolds_gap = walls && p.flow.shear_rate != 0.0
                        ? std::abs(p.flow.shear_rate) * p.box.lz * p.box.lz / nu

@@ -45,6 +45,9 @@ struct DerivedQuantities {
   /// (1/lattice_shear_moment with the correction, else 1).
   double lattice_shear_moment = 1.0;
   double viscosity_factor = 1.0;
+  /// Weight w of the viscous pair term 1 + w K4(e_ij): lattice_isotropy_weight() with
+  /// fluid.isotropic_viscosity, else 0 (the literal eq. 1).
+  double isotropy_weight = 0.0;
   int nx = 0, ny = 0, nz = 0; ///< fluid lattice sites per direction
   int wall_layers = 0;        ///< boundary layers on each wall
   std::int64_t fluid_particles = 0;
@@ -68,7 +71,18 @@ int wall_layer_count(double r_cut, double dx);
 /// eta0: the discrete moment -5 dx^3 sum_j W'(r_j) x_j^2 z_j^2 / r_j^3 / (d dx^3)^2, which is 1
 /// for a continuum. \p sliding: averaged over the registry of layers that slide past each
 /// other along x, as in a steady shear along a lattice axis (0.927 at h = dx); otherwise the
-/// lattice at rest (0.882 at h = dx).
-double lattice_shear_moment(double h_over_dx, bool sliding = true);
+/// lattice at rest (0.882 at h = dx). \p isotropy_weight: the viscous pair term weighted by
+/// 1 + isotropy_weight K4(e_ij) (cubic_harmonic.hpp).
+double lattice_shear_moment(double h_over_dx, bool sliding = true, double isotropy_weight = 0.0);
+
+/// The weight w of the viscous pair term 1 + w K4(e_ij) that makes the fourth kernel moment of
+/// the simple cubic lattice at rest isotropic (-0.709 at h = dx): its shear viscosity is then
+/// the same for shear along an axis and along a diagonal (docs/MODEL.md, "Lattice anisotropy").
+double lattice_isotropy_weight(double h_over_dx);
+
+/// Predicted decay rate of a shear wave along a face diagonal of the lattice at rest over one
+/// along an axis, 1 + mu/(2 lambda) from the fourth kernel moments (1.337 at h = dx for the
+/// literal eq. (1), isotropy_weight = 0; exactly 1 with lattice_isotropy_weight()).
+double lattice_shear_anisotropy(double h_over_dx, double isotropy_weight = 0.0);
 
 } // namespace magsph

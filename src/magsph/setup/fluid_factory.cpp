@@ -12,7 +12,8 @@ SphFluid make_sph_fluid(const Box& box, const SimulationParams& p, const Derived
                                  .no_slip_rigid = f.no_slip_rigid,
                                  .body_background_pressure = f.body_background_pressure
                                                                  ? eos.pressure(q.rest_density)
-                                                                 : 0.0});
+                                                                 : 0.0,
+                                 .isotropy_weight = q.isotropy_weight});
 }
 
 } // namespace magsph

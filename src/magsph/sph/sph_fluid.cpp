@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "magsph/core/error.hpp"
+#include "magsph/sph/cubic_harmonic.hpp"
 
 namespace magsph {
 namespace {
@@ -62,10 +63,13 @@ struct FluidPairConstants {
   double visc;     ///< (D + 2) eta0
   double inv_m;    ///< 1 / m
   double r2_floor; ///< r^2 floor: a coincident pair (r_ij = 0) adds zero rather than NaN
+  double isotropy; ///< w of the viscous weight 1 + w K4(e_ij)
 };
 
 /// The eq. (1) acceleration of fluid particle i from the fluid particles of its row; each
-/// pair's opposite is subtracted from out[j].
+/// pair's opposite is subtracted from out[j]. Isotropic: the viscous term weighted by
+/// 1 + w K4(e_ij).
+template <bool Isotropic>
 Vec3 fluid_row(const FluidPairConstants c, std::size_t i, std::span<const std::uint32_t> row,
                const Vec3* __restrict x, const Vec3* __restrict v, const double* __restrict p,
                const double* __restrict inv_d2, Vec3* __restrict out) {
@@ -86,7 +90,9 @@ Vec3 fluid_row(const FluidPairConstants c, std::size_t i, std::span<const std::u
       const double inv_r = 1.0 / std::sqrt(r2);
       const double wp = c.kernel.derivative(r2 * inv_r);
       const double inv_dj2 = inv_d2[j];
-      const double visc_term = c.visc * (inv_di2 + inv_dj2) * dot(rij, vi - v[j]) * inv_r * inv_r;
+      double visc_term = c.visc * (inv_di2 + inv_dj2) * dot(rij, vi - v[j]) * inv_r * inv_r;
+      if constexpr (Isotropic)
+        visc_term *= 1.0 + c.isotropy * cubic_harmonic(rij.x, rij.y, rij.z, inv_r * inv_r);
       const double scale = (visc_term - (pi + p[j] * inv_dj2)) * wp * inv_r * c.inv_m;
       gx[k] = rij.x * scale, gy[k] = rij.y * scale, gz[k] = rij.z * scale;
     }
@@ -154,7 +160,9 @@ void SphFluid::compute_forces(const VerletList& list, std::span<const BodyGeomet
     throw SetupError("SphFluid::compute_forces: the neighbour list was built without kinds");
   for (std::size_t i = 0; i < n; ++i)
     a[i] = Vec3{};
-  const FluidPairConstants c{box_, kernel_, visc, inv_m, 1e-30 * rc2};
+  const double isotropy = params_.isotropy_weight;
+  const FluidPairConstants c{box_, kernel_, visc, inv_m, 1e-30 * rc2, isotropy};
+  const auto row_kernel = isotropy != 0.0 ? &fluid_row<true> : &fluid_row<false>;
 
   // Velocity difference v_i - v_j, with the Morris artificial velocity on the boundary side:
   // d_j is measured behind the tangent plane at the surface point nearest the fluid particle.
@@ -187,7 +195,7 @@ void SphFluid::compute_forces(const VerletList& list, std::span<const BodyGeomet
       const double inv_di2 = inv_d2[i];
       const std::size_t m = list.decode_row(i, row.data());
       const std::size_t m_fluid = fluid_i ? list.fluid_count(i) : 0;
-      Vec3 fi = fluid_i ? fluid_row(c, i, {row.data(), m_fluid}, x, v, p, inv_d2, out) : Vec3{};
+      Vec3 fi = fluid_i ? row_kernel(c, i, {row.data(), m_fluid}, x, v, p, inv_d2, out) : Vec3{};
       // Pairs with a boundary particle on either side: Morris no-slip, or the background
       // pressure between two bodies.
       for (std::size_t k = m_fluid; k < m; ++k) {
@@ -212,8 +220,9 @@ void SphFluid::compute_forces(const VerletList& list, std::span<const BodyGeomet
         const double inv_r = 1.0 / r;
         const double wp = kernel_.derivative(r);
         const double inv_dj2 = inv_d2[j];
+        const double weight = 1.0 + isotropy * cubic_harmonic(rij.x, rij.y, rij.z, inv_r * inv_r);
         const double scale = (-(p[i] * inv_di2 + p[j] * inv_dj2) +
-                              visc * (inv_di2 + inv_dj2) * dot(rij, vij) * inv_r * inv_r) *
+                              visc * weight * (inv_di2 + inv_dj2) * dot(rij, vij) * inv_r * inv_r) *
                              wp * inv_r * inv_m;
         const Vec3 f = rij * scale;
         fi += f;

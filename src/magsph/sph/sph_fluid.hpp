@@ -31,6 +31,8 @@ struct SphFluidParams {
   /// other: the fluid's pressure at rest, which they keep out of the gap between two bodies;
   /// 0 switches it off (docs/MODEL.md, "Background pressure between bodies").
   double body_background_pressure = 0.0;
+  /// w of the viscous pair weight 1 + w K4(e_ij) (cubic_harmonic.hpp); 0: the literal eq. (1).
+  double isotropy_weight = 0.0;
 };
 
 class SphFluid {

@@ -136,7 +136,7 @@ TEST(ConfigLoader, UnknownTableIsReported) {
   EXPECT_EQ(issue_of("[fluid.extra]\nx = 1\n"),
             "cfg.toml:1:8: fluid.extra: unknown table [fluid.extra]; allowed in [fluid]: dx, "
             "h_over_dx, rho0, eta0, sound_speed, gamma, rho_ref_factor, max_mach, "
-            "lattice_viscosity_correction, no_slip_max_ratio, no_slip_rigid, "
+            "lattice_viscosity_correction, isotropic_viscosity, no_slip_max_ratio, no_slip_rigid, "
             "body_background_pressure");
 }
 
