@@ -44,24 +44,32 @@ double lattice_shear_moment(double h_over_dx, bool sliding, double isotropy_weig
 
 namespace {
 
+/// Calls f(i, j, k, r) for every site (i, j, k) of the simple cubic lattice at rest (lengths in
+/// units of dx) within the cut-off of \p w, the origin included.
+template <class F> void for_each_lattice_site(const QuinticKernel& w, F&& f) {
+  const int n = static_cast<int>(std::ceil(w.cutoff()));
+  for (int i = -n; i <= n; ++i)
+    for (int j = -n; j <= n; ++j)
+      for (int k = -n; k <= n; ++k) {
+        const double r = std::sqrt(double(i * i + j * j + k * k));
+        if (r < w.cutoff())
+          f(i, j, k, r);
+      }
+}
+
 /// Fourth kernel moments of the lattice at rest with the pair weight 1 + weight K4(e):
 /// {sum K x^4, sum K x^2 z^2, sum K K4 x^4, sum K K4 x^2 z^2} with K = W'(r)/r^3.
 std::array<double, 4> lattice_fourth_moments(double h_over_dx) {
   const QuinticKernel w(h_over_dx); // lengths in units of dx
-  const int n = static_cast<int>(std::ceil(w.cutoff()));
   std::array<double, 4> m{};
-  for (int i = -n; i <= n; ++i)
-    for (int j = -n; j <= n; ++j)
-      for (int k = -n; k <= n; ++k) {
-        const double r2 = double(i * i + j * j + k * k);
-        const double r = std::sqrt(r2);
-        if (r == 0.0 || r >= w.cutoff())
-          continue;
-        const double kr = w.derivative(r) / (r * r * r);
-        const double c4 = cubic_harmonic(i, j, k, 1.0 / r2);
-        const double x4 = double(i * i) * double(i * i), x2z2 = double(i * i) * double(k * k);
-        m[0] += kr * x4, m[1] += kr * x2z2, m[2] += kr * c4 * x4, m[3] += kr * c4 * x2z2;
-      }
+  for_each_lattice_site(w, [&](int i, int j, int k, double r) {
+    if (r == 0.0)
+      return;
+    const double kr = w.derivative(r) / (r * r * r);
+    const double c4 = cubic_harmonic(i, j, k, 1.0 / double(i * i + j * j + k * k));
+    const double x4 = double(i * i) * double(i * i), x2z2 = double(i * i) * double(k * k);
+    m[0] += kr * x4, m[1] += kr * x2z2, m[2] += kr * c4 * x4, m[3] += kr * c4 * x2z2;
+  });
   return m;
 }
 
@@ -83,15 +91,8 @@ double lattice_shear_anisotropy(double h_over_dx, double isotropy_weight) {
 
 double lattice_number_density(double h_over_dx) {
   const QuinticKernel w(h_over_dx); // lengths in units of dx
-  const int n = static_cast<int>(std::ceil(w.cutoff()));
   double density = 0.0;
-  for (int i = -n; i <= n; ++i)
-    for (int j = -n; j <= n; ++j)
-      for (int k = -n; k <= n; ++k) {
-        const double r = std::sqrt(double(i * i + j * j + k * k));
-        if (r < w.cutoff())
-          density += w.value(r);
-      }
+  for_each_lattice_site(w, [&](int, int, int, double r) { density += w.value(r); });
   return density;
 }
 

@@ -220,7 +220,9 @@ void SphFluid::compute_forces(const VerletList& list, std::span<const BodyGeomet
         const double inv_r = 1.0 / r;
         const double wp = kernel_.derivative(r);
         const double inv_dj2 = inv_d2[j];
-        const double weight = 1.0 + isotropy * cubic_harmonic(rij.x, rij.y, rij.z, inv_r * inv_r);
+        const double weight =
+            isotropy != 0.0 ? 1.0 + isotropy * cubic_harmonic(rij.x, rij.y, rij.z, inv_r * inv_r)
+                            : 1.0;
         const double scale = (-(p[i] * inv_di2 + p[j] * inv_dj2) +
                               visc * weight * (inv_di2 + inv_dj2) * dot(rij, vij) * inv_r * inv_r) *
                              wp * inv_r * inv_m;
