@@ -4,10 +4,10 @@
 // linearly in (a/L)^3 to L -> infinity (issue: within 10% at a/dx = 3.33; the 10% covers the
 // resolution of a sphere 3.3 particles in radius, see docs/VALIDATION.md).
 // A torque-free sphere at the centre of the Couette cell should turn at gamma_dot/2 (issue:
-// within 3%, not shown): with the literal eq. (1) it turns about 5% slower, partly because the
-// lattice's shear viscosity is 34% higher along its diagonals than along its axes;
-// fluid.isotropic_viscosity removes that anisotropy and about 3 of the 5 points
-// (docs/VALIDATION.md, "Rotation of a single sphere").
+// within 3%). With fluid.isotropic_viscosity it does (0.981 over twelve registry periods;
+// 0.986 +- 0.006 over eighteen); the literal eq. (1) turns it about 5% slower, 2-3 points of
+// that from the lattice's shear viscosity being 34% higher along its diagonals than along its
+// axes (docs/VALIDATION.md, "Rotation of a single sphere").
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -48,14 +48,16 @@ double torque_ratio(double box) {
 }
 
 struct FreeSphere {
-  double rate;  ///< mean Omega_y over t = 10..50, in units of gamma_dot/2
+  double early; ///< mean Omega_y over t = 10..50, in units of gamma_dot/2
+  double rate;  ///< mean Omega_y over t = 10..end, in units of gamma_dot/2
   double drift; ///< largest distance of the centre from where it started [L]
 };
 
 /// examples/validation/free_sphere_couette.toml: a = 1, dx = 0.3, cell 6a, gamma_dot = 0.1,
-/// Re = gamma_dot a^2/nu = 0.1, the default sound speed; four registry periods 1/gamma_dot
-/// averaged after one (the means of single periods scatter by 2%).
-FreeSphere free_sphere_in_couette(bool isotropic) {
+/// Re = gamma_dot a^2/nu = 0.1, the default sound speed; registry periods 1/gamma_dot = 10
+/// averaged after the first (the means of single periods scatter by 2%, and the first five
+/// are slower than the later ones, so the 3% needs about ten).
+FreeSphere free_sphere_in_couette(bool isotropic, double end_time) {
   SimulationParams p;
   p.box.kind = BoxParams::Kind::Walls;
   p.fluid.dx = 0.3;
@@ -71,26 +73,31 @@ FreeSphere free_sphere_in_couette(bool isotropic) {
   Simulation sim(p);
   const RigidBody& bead = sim.bodies().bodies()[static_cast<std::size_t>(sim.first_bead_body())];
   sim.advance(static_cast<std::int64_t>(std::llround(10.0 / sim.dt())));
-  const auto n = static_cast<std::int64_t>(std::llround(40.0 / sim.dt()));
-  double sum = 0.0, drift = 0.0;
+  const auto n_early = static_cast<std::int64_t>(std::llround(40.0 / sim.dt()));
+  const auto n = static_cast<std::int64_t>(std::llround((end_time - 10.0) / sim.dt()));
+  double sum = 0.0, early = 0.0, drift = 0.0;
   for (std::int64_t k = 0; k < n; ++k) {
     sim.step();
     sum += bead.angular_velocity.y;
+    if (k + 1 == n_early)
+      early = sum / static_cast<double>(n_early);
     drift = std::max(drift, norm(bead.position - b.center));
   }
-  return {sum / static_cast<double>(n) / (0.5 * p.flow.shear_rate), drift};
+  const double half_rate = 0.5 * p.flow.shear_rate;
+  return {early / half_rate, sum / static_cast<double>(n) / half_rate, drift};
 }
 
 TEST(SphereRotation, TorqueFreeSphereInShearTurnsAtHalfTheShearRate) {
-  const FreeSphere literal = free_sphere_in_couette(false);
-  const FreeSphere isotropic = free_sphere_in_couette(true);
-  measured("free_sphere_rate_literal", literal.rate);
-  measured("free_sphere_rate_isotropic", isotropic.rate);
-  // A regression guard, not the issue's 3%: measured 0.942 (literal) and 0.967 (isotropic), the
-  // rest of the shortfall growing with the sound speed (docs/VALIDATION.md). The literal term
-  // turns slower in every single period, the sign of its anisotropy.
-  EXPECT_NEAR(isotropic.rate, 1.0, 0.05);
-  EXPECT_LT(literal.rate, isotropic.rate - 0.01);
+  const FreeSphere literal = free_sphere_in_couette(false, 50.0);
+  const FreeSphere isotropic = free_sphere_in_couette(true, 130.0);
+  measured("free_sphere_rate_literal_t10_50", literal.early);
+  measured("free_sphere_rate_isotropic_t10_50", isotropic.early);
+  measured("free_sphere_rate_isotropic_t10_130", isotropic.rate);
+  // The issue's 3%, with the isotropic viscous term over twelve periods: measured 0.981.
+  EXPECT_NEAR(isotropic.rate, 1.0, 0.03);
+  // The literal term turns slower over the same four periods (0.942 against 0.967), the sign
+  // of its lattice anisotropy; it does so in every single period.
+  EXPECT_LT(literal.early, isotropic.early - 0.01);
   // By symmetry the centre stays put (mid-gap, the flow zero there).
   EXPECT_LT(isotropic.drift, 1e-9);
   EXPECT_LT(literal.drift, 1e-9);
