@@ -8,9 +8,13 @@ Fig. 13), mason (Mn = 6 pi eta0 a^2 gamma_dot / F0, Fig. 11), chains (number of 
 --realisations combines the rows of one x (and one --by group) into the mean and the sample
 standard deviation of their eta/eta0 (Table II, Fig. 16). --martin-anderson fits the Mason-number
 line eta/eta0 - 1 = c / Mn of Martin & Anderson; --phi draws the paper's eta/eta0 = 1 + Mn*/Mn,
-Mn* = (1/5)(3/2)^(5/2) phi (Fig. 11; --phi auto: the runs' mean phi).
+Mn* = (1/5)(3/2)^(5/2) phi (Fig. 11; --phi auto: the runs' mean phi). --rigid-chain RMAX fits
+the law of a rigid chain turning with the field in Stokes flow, eta/eta0 = A - s B omega_H /
+gamma_dot (s = +1 co-rotating, -1 counter-rotating), to the co-rotating rows with
+gamma_dot/omega_H <= RMAX, and prints and draws it for both senses (docs/REPRODUCTION.md).
 
   /usr/bin/python3 scripts/plot_sweep.py SWEEP_DIR                     # Fig. 2
+  /usr/bin/python3 scripts/plot_sweep.py SWEEP_DIR --rigid-chain 1     # Fig. 2 with the law
   /usr/bin/python3 scripts/plot_sweep.py SWEEP_DIR --x mason --log --martin-anderson --phi auto
   /usr/bin/python3 scripts/plot_sweep.py SWEEP_DIR --x phi             # Fig. 13
   /usr/bin/python3 scripts/plot_sweep.py SWEEP_DIR --x chains --realisations   # Fig. 16"""
@@ -117,6 +121,36 @@ def martin_anderson(ax, x, y, g):
         print(f"{g or ''} fit: eta/eta0 = 1 + {c:.4g} / x")
 
 
+def rigid_chain(ax, rows, rmax):
+    """Fits eta/eta0 = A - s B / r (r = gamma_dot/omega_H, s = +1 co, -1 counter) by least
+    squares in 1/r to the co-rotating rows with r <= rmax; prints every row against the law and
+    draws the law for each sense present. The wall stress of a rigid chain turning at the
+    field's rate is linear in gamma_dot and omega_H, so its time average is
+    eta0 gamma_dot (A - s B omega_H / gamma_dot) while the chain stays rigid and synchronous."""
+    fit = [(1 / r[0], r[2]) for r in rows if r[1] == "co" and 0 < r[0] <= rmax]
+    if len(set(u for u, _ in fit)) < 2:
+        fail(f"--rigid-chain {rmax}: needs co-rotating rows at two or more ratios <= {rmax}")
+    n = len(fit)
+    mu, me = sum(u for u, _ in fit) / n, sum(e for _, e in fit) / n
+    b = -sum((u - mu) * (e - me) for u, e in fit) / sum((u - mu) ** 2 for u, _ in fit)
+    a = me + b * mu
+    print(f"rigid chain, fitted to {n} co-rotating rows with ratio <= {rmax:g}: "
+          f"eta/eta0 = {a:.4f} -+ {b:.4f} / ratio")
+    print(f"{'ratio':>8} {'sense':>8} {'eta/eta0':>9} {'law':>9} {'difference':>10}")
+    for x, g, eta, _, _, _ in sorted(rows, key=lambda r: (str(r[1]), r[0])):
+        if g in ("co", "counter") and x > 0:
+            law = a - (1 if g == "co" else -1) * b / x
+            print(f"{x:>8.4g} {g:>8} {eta:>9.4f} {law:>9.4f} {eta - law:>+10.4f}")
+    xs_all = [r[0] for r in rows if r[0] > 0]
+    lo, hi = min(xs_all), max(xs_all)
+    xs = [lo * (hi / lo) ** (i / 99) for i in range(100)]
+    for g, style in (("co", "k-"), ("counter", "k:")):
+        if any(r[1] == g for r in rows):
+            sign = 1 if g == "co" else -1
+            ax.plot(xs, [a - sign * b / x for x in xs], style, lw=0.7,
+                    label=rf"rigid chain, {g}: ${a:.3f} {'-' if sign > 0 else '+'} {b:.3f}\,\omega_H/\dot\gamma$")
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("sweep_dir", help="a sweep directory (holds summary.csv)")
@@ -131,6 +165,9 @@ def main():
     ap.add_argument("--martin-anderson", action="store_true", help="fit eta/eta0 - 1 = c / x")
     ap.add_argument("--phi", help="draw eta/eta0 = 1 + Mn*/x with Mn* = (1/5)(3/2)^(5/2) PHI "
                     "('auto': the runs' mean phi)")
+    ap.add_argument("--rigid-chain", type=float, metavar="RMAX",
+                    help="fit eta/eta0 = A - s B/ratio to the co-rotating rows with ratio <= RMAX "
+                    "and draw it for both senses (needs --by magnetics.sense)")
     ap.add_argument("--output", help="image (PNG or PDF; both are written); default SWEEP_DIR/sweep.png")
     args = ap.parse_args()
 
@@ -181,13 +218,15 @@ def main():
         ax.plot(xs, [1 + MN_STAR * phi / v for v in xs], "k-", lw=0.8,
                 label=rf"$1 + Mn^*/Mn$, $Mn^* = {MN_STAR * phi:.3g}$")
         print(f"Martin & Anderson: phi = {phi:.4g}, Mn* = {MN_STAR * phi:.4g}")
+    if args.rigid_chain is not None:
+        rigid_chain(ax, rows, args.rigid_chain)
     ax.axhline(1.0, color="0.6", lw=0.6)
     if args.log:
         ax.set_xscale("log")
         ax.set_yscale("log")
     ax.set_xlabel(args.xlabel or XLABELS.get(args.x, args.x))
     ax.set_ylabel(r"$\langle\eta\rangle/\eta_0$")
-    if groups != [None] or args.martin_anderson or args.phi:
+    if groups != [None] or args.martin_anderson or args.phi or args.rigid_chain is not None:
         ax.legend(fontsize=8)
     save(fig, args.output, os.path.join(args.sweep_dir, "sweep.png"))
 

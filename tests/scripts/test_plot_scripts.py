@@ -2,8 +2,9 @@
 """The plot scripts on fabricated run and sweep directories whose answers are known: a period
 average of eta(t) = 0.9 + 0.3 cos(2 omega t) over whole field periods is 0.9, a volume
 fraction of 3 unit beads in a 10 x 5 x 10 box is 4 pi / 500, a Mason number is
-6 pi eta0 a^2 gamma_dot / F0, and realisations combine into their mean and sample standard
-deviation. Run by ctest (label unit); exits non-zero on the first failure."""
+6 pi eta0 a^2 gamma_dot / F0, realisations combine into their mean and sample standard
+deviation, and the rigid-chain law A - s B / ratio fitted to exact co-rotating points returns
+their A and B and predicts the counter-rotating ones. Run by ctest (label unit); exits non-zero on the first failure."""
 import math
 import os
 import subprocess
@@ -89,6 +90,23 @@ def checks(tmp):
     std = math.sqrt(2 * 0.02 ** 2)  # sample standard deviation of {m - 0.02, m + 0.02}
     check("0.8200" in out and "0.9200" in out and f"{std:.4f}" in out,
           f"realisations: means 0.82 and 0.92, std {std:.4f}")
+
+
+    law = os.path.join(tmp, "law")
+    os.makedirs(law)
+    a, b = 1.36, 0.26
+    pts = [(0.16, "co", a - b / 0.16), (0.5, "co", a - b / 0.5), (1.0, "co", a - b),
+           (3.6, "co", a - b / 3.6 - 0.1), (0.5, "counter", a + b / 0.5 + 0.03)]
+    with open(os.path.join(law, "summary.csv"), "w") as f:
+        f.write("index,name,magnetics.groups.ratio,magnetics.sense,eta_over_eta0_mean,"
+                "eta_over_eta0_error,eta_over_eta0_min,eta_over_eta0_max,n_blocks,averaged_over,"
+                "field_period[T],broken,wall_seconds,status\n")
+        for k, (r, sense, eta) in enumerate(pts):
+            f.write(f"{k},run{k},{r},{sense},{eta!r},0.01,0,2,2,periods,1000,0,10,completed\n")
+    out = run("plot_sweep.py", law, "--rigid-chain", "1", "--output", os.path.join(tmp, "l.png"))
+    check(f"{a:.4f} -+ {b:.4f} / ratio" in out, f"rigid-chain fit over ratio <= 1: A = {a}, B = {b}")
+    check("-0.1000" in out and "+0.0300" in out,
+          "rigid-chain law: the excluded co row 0.1 below it, the counter row 0.03 above it")
 
 
 if __name__ == "__main__":
