@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "cell_loop_density.hpp"
+#include "cluster_pair_forces.hpp"
 #include "magsph/run/simulation.hpp"
 #include "workload.hpp"
 
@@ -81,6 +82,37 @@ void BM_ForcePass(benchmark::State& st) {
   report(st, s.state.particles.size(), thread_arg(st), s.list.pair_count(), s.bytes());
 }
 
+/// The fluid-fluid forces over cluster pairs (cluster_pair_forces.hpp), one thread: the
+/// experiment against BM_ForcePass. The cluster list is built once (not timed), as the
+/// Verlet list is for BM_ForcePass; the copy into cluster order is timed.
+void BM_ForcePassClusters(benchmark::State& st) {
+  PassSetup s(st.range(0), 1);
+  const SphFluid& f = s.fluid;
+  ClusterPairForces clusters(s.state.box, f.kernel(), 5.0 * f.params().eta0, 1.0 / f.params().mass,
+                             2.0 * s.params.fluid.dx,
+                             s.params.neighbour.skin_over_dx * s.params.fluid.dx);
+  ParticleStore& ps = s.state.particles;
+  clusters.build(ps.x);
+  std::vector<Vec3> a(ps.size());
+  for (auto _ : st) {
+    clusters.compute(ps.x, ps.v, ps.p, ps.inv_d2, a);
+    benchmark::DoNotOptimize(a.data());
+    benchmark::ClobberMemory();
+  }
+  // The same accelerations as the list's pass, to round-off.
+  f.compute_forces(s.list, s.state.surfaces, ps, s.scratch);
+  double worst = 0.0, scale = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    scale = std::max(scale, norm(ps.a[i]));
+  for (std::size_t i = 0; i < a.size(); ++i)
+    worst = std::max(worst, norm(a[i] - ps.a[i]) / scale);
+  if (worst > 1e-9)
+    st.SkipWithError("cluster-pair forces differ from the list's");
+  report(st, ps.size(), 1, s.list.pair_count(), s.bytes());
+  st.counters["candidates"] = clusters.candidates_per_particle();
+  st.counters["worst_relative_difference"] = worst;
+}
+
 /// Simulation::step on exactly the workload of `magsph bench` (no position noise), after the
 /// same three warm-up steps; list rebuilds happen when the skin is used up and are amortised.
 void BM_FullStep(benchmark::State& st) {
@@ -129,6 +161,7 @@ BENCHMARK(BM_NeighbourBuild)->Apply(standard_sizes);
 BENCHMARK(BM_DensityPass)->Apply(standard_sizes);
 BENCHMARK(BM_DensityCellLoop)->Apply(standard_sizes);
 BENCHMARK(BM_ForcePass)->Apply(standard_sizes);
+BENCHMARK(BM_ForcePassClusters)->Arg(100000)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_FullStep)->Apply(standard_sizes);
 BENCHMARK(BM_Reorder)->Apply(standard_sizes);
 
