@@ -45,13 +45,13 @@ void ClusterPairForces::build(std::span<const Vec3> x) {
   clusters_ = first[cells];
   const std::size_t slots = clusters_ * kWidth;
   slot_of_.assign(particles_, -1);
-  real_.assign(slots, 0);
+  real_.assign(slots, 0.0);
   std::vector<std::uint32_t> filled(cells, 0);
   for (std::size_t i = 0; i < particles_; ++i) {
     const std::uint32_t c = cell_of[i];
     const std::int64_t s = static_cast<std::int64_t>(first[c]) * kWidth + filled[c]++;
     slot_of_[i] = s;
-    real_[static_cast<std::size_t>(s)] = 1;
+    real_[static_cast<std::size_t>(s)] = 1.0;
   }
   // Bounding boxes (centre, half extent) of the clusters' real particles.
   std::vector<Vec3> lo(clusters_, Vec3{1e300, 1e300, 1e300}),
@@ -59,9 +59,8 @@ void ClusterPairForces::build(std::span<const Vec3> x) {
   for (std::size_t i = 0; i < particles_; ++i) {
     const std::size_t c = static_cast<std::size_t>(slot_of_[i]) / kWidth;
     for (int k = 0; k < 3; ++k) {
-      double& l = k == 0 ? lo[c].x : k == 1 ? lo[c].y : lo[c].z;
-      double& h = k == 0 ? hi[c].x : k == 1 ? hi[c].y : hi[c].z;
-      l = std::min(l, x[i][k]), h = std::max(h, x[i][k]);
+      lo[c][k] = std::min(lo[c][k], x[i][k]);
+      hi[c][k] = std::max(hi[c][k], x[i][k]);
     }
   }
   pair_start_.assign(clusters_ + 1, 0);
@@ -101,8 +100,6 @@ void ClusterPairForces::build(std::span<const Vec3> x) {
           pair_start_[ci + 1] = static_cast<std::uint32_t>(pair_j_.size());
         }
       }
-  for (std::size_t c = 0; c < clusters_; ++c)
-    pair_start_[c + 1] = std::max(pair_start_[c + 1], pair_start_[c]);
   for (auto* a : {&sx_, &sy_, &sz_, &svx_, &svy_, &svz_, &sp_, &sd_, &sax_, &say_, &saz_})
     a->assign(slots, 0.0);
 }
@@ -110,7 +107,6 @@ void ClusterPairForces::build(std::span<const Vec3> x) {
 void ClusterPairForces::compute(std::span<const Vec3> x, std::span<const Vec3> v,
                                 std::span<const double> p, std::span<const double> inv_d2,
                                 std::span<Vec3> a) {
-  std::vector<double> mask(real_.begin(), real_.end());
   for (std::size_t i = 0; i < particles_; ++i) {
     const auto s = static_cast<std::size_t>(slot_of_[i]);
     sx_[s] = x[i].x, sy_[s] = x[i].y, sz_[s] = x[i].z;
@@ -120,7 +116,7 @@ void ClusterPairForces::compute(std::span<const Vec3> x, std::span<const Vec3> v
   // Padding takes its cluster's first particle's position (a finite r_ij; masked anyway).
   for (std::size_t c = 0; c < clusters_; ++c)
     for (int l = 1; l < kWidth; ++l)
-      if (!real_[c * kWidth + l])
+      if (real_[c * kWidth + l] == 0.0)
         sx_[c * kWidth + l] = sx_[c * kWidth], sy_[c * kWidth + l] = sy_[c * kWidth],
                          sz_[c * kWidth + l] = sz_[c * kWidth];
   std::fill(sax_.begin(), sax_.end(), 0.0);
@@ -139,7 +135,7 @@ void ClusterPairForces::compute(std::span<const Vec3> x, std::span<const Vec3> v
   const double* __restrict svz = svz_.data();
   const double* __restrict sp = sp_.data();
   const double* __restrict sd = sd_.data();
-  const double* __restrict real = mask.data();
+  const double* __restrict real = real_.data();
   double* __restrict sax = sax_.data();
   double* __restrict say = say_.data();
   double* __restrict saz = saz_.data();
@@ -150,7 +146,7 @@ void ClusterPairForces::compute(std::span<const Vec3> x, std::span<const Vec3> v
       alignas(64) double fjx[kWidth] = {}, fjy[kWidth] = {}, fjz[kWidth] = {};
       for (int l = 0; l < kWidth; ++l) {
         const std::size_t si = ci * kWidth + static_cast<std::size_t>(l);
-        if (!real_[si])
+        if (real_[si] == 0.0)
           continue;
         const double xi = sx[si], yi = sy[si], zi = sz[si];
         const double vxi = svx[si], vyi = svy[si], vzi = svz[si];

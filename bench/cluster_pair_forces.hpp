@@ -45,8 +45,8 @@ private:
   QuinticKernel kernel_;
   double visc_, inv_m_, cell_, skin_;
   std::size_t particles_ = 0, clusters_ = 0;
-  std::vector<std::int64_t> slot_of_;              ///< slot (8 * cluster + lane) of each particle
-  std::vector<std::uint8_t> real_;                 ///< per slot: a particle, not padding
+  std::vector<std::int64_t> slot_of_; ///< slot (8 * cluster + lane) of each particle
+  std::vector<double> real_;          ///< per slot: 1 for a particle, 0 for padding (the lane mask)
   std::vector<std::uint32_t> pair_start_, pair_j_; ///< half list: J >= I for each cluster I
   std::vector<double> sx_, sy_, sz_, svx_, svy_, svz_, sp_, sd_, sax_, say_, saz_;
 };

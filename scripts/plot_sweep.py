@@ -30,6 +30,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 from magsph_csv import config_value, fail, read_config, read_table, save  # noqa: E402
 
 COMPUTED = ("phi", "mason", "chains")
+SENSE_SIGN = {"co": 1, "counter": -1}  # s of the rigid-chain law A - s B / ratio
 XLABELS = {"magnetics.groups.ratio": r"$\dot\gamma/\omega_H$", "phi": r"$\phi$",
            "mason": "Mn", "chains": r"$N_{chains}$"}
 MN_STAR = 0.2 * 1.5 ** 2.5  # Mn* / phi (Martin & Anderson 1996, eqs. 13-14)
@@ -138,15 +139,15 @@ def rigid_chain(ax, rows, rmax):
           f"eta/eta0 = {a:.4f} -+ {b:.4f} / ratio")
     print(f"{'ratio':>8} {'sense':>8} {'eta/eta0':>9} {'law':>9} {'difference':>10}")
     for x, g, eta, _, _, _ in sorted(rows, key=lambda r: (str(r[1]), r[0])):
-        if g in ("co", "counter") and x > 0:
-            law = a - (1 if g == "co" else -1) * b / x
+        if g in SENSE_SIGN and x > 0:
+            law = a - SENSE_SIGN[g] * b / x
             print(f"{x:>8.4g} {g:>8} {eta:>9.4f} {law:>9.4f} {eta - law:>+10.4f}")
     xs_all = [r[0] for r in rows if r[0] > 0]
     lo, hi = min(xs_all), max(xs_all)
     xs = [lo * (hi / lo) ** (i / 99) for i in range(100)]
     for g, style in (("co", "k-"), ("counter", "k:")):
         if any(r[1] == g for r in rows):
-            sign = 1 if g == "co" else -1
+            sign = SENSE_SIGN[g]
             ax.plot(xs, [a - sign * b / x for x in xs], style, lw=0.7,
                     label=rf"rigid chain, {g}: ${a:.3f} {'-' if sign > 0 else '+'} {b:.3f}\,\omega_H/\dot\gamma$")
 

@@ -4,7 +4,8 @@ average of eta(t) = 0.9 + 0.3 cos(2 omega t) over whole field periods is 0.9, a 
 fraction of 3 unit beads in a 10 x 5 x 10 box is 4 pi / 500, a Mason number is
 6 pi eta0 a^2 gamma_dot / F0, realisations combine into their mean and sample standard
 deviation, and the rigid-chain law A - s B / ratio fitted to exact co-rotating points returns
-their A and B and predicts the counter-rotating ones. Run by ctest (label unit); exits non-zero on the first failure."""
+their A and B and predicts the counter-rotating ones. Run by ctest (label unit); exits non-zero
+on the first failure."""
 import math
 import os
 import subprocess
@@ -90,7 +91,6 @@ def checks(tmp):
     std = math.sqrt(2 * 0.02 ** 2)  # sample standard deviation of {m - 0.02, m + 0.02}
     check("0.8200" in out and "0.9200" in out and f"{std:.4f}" in out,
           f"realisations: means 0.82 and 0.92, std {std:.4f}")
-
 
     law = os.path.join(tmp, "law")
     os.makedirs(law)
