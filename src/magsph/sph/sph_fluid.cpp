@@ -8,17 +8,12 @@
 
 #include "magsph/core/error.hpp"
 #include "magsph/sph/cubic_harmonic.hpp"
+#include "magsph/sph/neighbour_gather.hpp"
 
 namespace magsph {
 namespace {
 
 constexpr double kDimensions = 3.0;
-
-#if defined(__GNUC__) && !defined(__clang__)
-#define MAGSPH_SCALAR_LOOPS __attribute__((optimize("no-tree-vectorize")))
-#else
-#define MAGSPH_SCALAR_LOOPS
-#endif
 
 /// Sums the helper threads' private arrays into the result (inside a parallel region).
 template <class T> void reduce_into(std::vector<std::vector<T>>& parts, T* result, std::size_t n) {
@@ -51,10 +46,12 @@ double density_row(const Box box, const QuinticKernel kernel, const Vec3 xi,
   double di = 0.0;
   for (std::size_t k0 = 0; k0 < m; k0 += kChunk) {
     const std::size_t len = std::min(kChunk, m - k0);
+    alignas(64) double dx[kChunk], dy[kChunk], dz[kChunk];
+    gather_differences(xi, idx + k0, len, x, dx, dy, dz);
     double w[kChunk];
 #pragma omp simd
     for (std::size_t k = 0; k < len; ++k)
-      w[k] = kernel.value(std::sqrt(norm2(box.min_image(xi - x[idx[k0 + k]]))));
+      w[k] = kernel.value(std::sqrt(norm2(box.min_image({dx[k], dy[k], dz[k]}))));
     for (std::size_t k = 0; k < len; ++k) {
       di += w[k];
       out[idx[k0 + k]] += w[k];
@@ -72,28 +69,6 @@ struct FluidPairConstants {
   double isotropy; ///< w of the viscous weight 1 + w K4(e_ij)
 };
 
-/// Copies what a block of row i needs of each neighbour j into unit-stride arrays: x_i - x_j,
-/// v_i - v_j, 1/d_i^2 + 1/d_j^2 and P_i/d_i^2 + P_j/d_j^2 (the same operations, in the same
-/// order, as if they were computed in the pair loop, so the results do not change). Kept
-/// scalar: GCC's emulated gathers are what the copy replaces (docs/PERFORMANCE.md).
-MAGSPH_SCALAR_LOOPS void
-gather_pairs(const Vec3 xi, const Vec3 vi, const double inv_di2, const double pi,
-             const std::uint32_t* __restrict idx, const std::size_t len, const Vec3* __restrict x,
-             const Vec3* __restrict v, const double* __restrict p, const double* __restrict inv_d2,
-             double* __restrict dx, double* __restrict dy, double* __restrict dz,
-             double* __restrict ux, double* __restrict uy, double* __restrict uz,
-             double* __restrict sum_inv, double* __restrict sum_p) {
-  for (std::size_t k = 0; k < len; ++k) {
-    const std::uint32_t j = idx[k];
-    const Vec3 xj = x[j], vj = v[j];
-    const double inv_dj2 = inv_d2[j];
-    dx[k] = xi.x - xj.x, dy[k] = xi.y - xj.y, dz[k] = xi.z - xj.z;
-    ux[k] = vi.x - vj.x, uy[k] = vi.y - vj.y, uz[k] = vi.z - vj.z;
-    sum_inv[k] = inv_di2 + inv_dj2;
-    sum_p[k] = pi + p[j] * inv_dj2;
-  }
-}
-
 /// The eq. (1) acceleration of fluid particle i from the fluid particles of its row; each
 /// pair's opposite is subtracted from out[j]. Isotropic: the viscous term weighted by
 /// 1 + w K4(e_ij).
@@ -109,12 +84,12 @@ Vec3 fluid_row(const FluidPairConstants c, std::size_t i, std::span<const std::u
   double fx = 0.0, fy = 0.0, fz = 0.0;
   for (std::size_t k0 = 0; k0 < m; k0 += kChunk) {
     const std::size_t len = std::min(kChunk, m - k0);
-    // Gather the neighbours' data into contiguous blocks with scalar loads, so that the
-    // arithmetic below runs on unit-stride vectors instead of emulated gathers.
+    // The neighbours' data in unit-stride blocks (neighbour_gather.hpp).
     alignas(64) double dx[kChunk], dy[kChunk], dz[kChunk], ux[kChunk], uy[kChunk], uz[kChunk],
         sum_inv[kChunk], sum_p[kChunk];
-    gather_pairs(xi, vi, inv_di2, pi, idx + k0, len, x, v, p, inv_d2, dx, dy, dz, ux, uy, uz,
-                 sum_inv, sum_p);
+    gather_differences(xi, idx + k0, len, x, dx, dy, dz);
+    gather_differences(vi, idx + k0, len, v, ux, uy, uz);
+    gather_pair_sums(inv_di2, pi, idx + k0, len, p, inv_d2, sum_inv, sum_p);
     double gx[kChunk], gy[kChunk], gz[kChunk];
 #pragma omp simd
     for (std::size_t k = 0; k < len; ++k) {

@@ -1,0 +1,121 @@
+#pragma once
+/// \file neighbour_gather.hpp
+/// Copies what a block of a neighbour row needs of each listed neighbour j into unit-stride
+/// arrays, so that the pair arithmetic of the density and force passes runs as plain vector
+/// loops. Values are moved and combined by the same IEEE operations, in the same order, as if
+/// the pair loop read them itself: the passes' results do not depend on this code.
+///
+/// With AVX-512 each block of eight neighbours takes one masked 256-bit load per 3-vector (the
+/// fourth double is masked off, so the last element of an array is read safely) and a register
+/// transpose, 8 loads and 11 shuffles for 24 doubles, and a hardware gather per scalar array;
+/// the rest of a row, and every row without AVX-512, takes scalar loads, kept out of GCC's
+/// vectoriser, whose emulated gathers they replace (docs/PERFORMANCE.md, "Where the time goes").
+
+#include <cstddef>
+#include <cstdint>
+
+#include "magsph/core/vec3.hpp"
+
+#if defined(__AVX512F__) && defined(__AVX512VL__)
+// GCC 12's _mm512_undefined_pd(), inside the unpack and insert intrinsics, trips
+// -Wmaybe-uninitialized at the intrinsics' own lines (a false positive).
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#include <immintrin.h>
+#pragma GCC diagnostic pop
+#define MAGSPH_LANE_GATHER 1
+#else
+#define MAGSPH_LANE_GATHER 0
+#endif
+
+#if defined(__GNUC__) && !defined(__clang__)
+#define MAGSPH_SCALAR_LOOPS __attribute__((optimize("no-tree-vectorize")))
+#else
+#define MAGSPH_SCALAR_LOOPS
+#endif
+
+namespace magsph {
+namespace detail {
+
+#if MAGSPH_LANE_GATHER
+/// Neighbours per vector block.
+constexpr std::size_t kGatherLanes = 8;
+
+struct Lanes3 {
+  __m512d x, y, z;
+};
+
+/// {base[idx[k]].x}, {.y}, {.z} for k = 0..7.
+inline Lanes3 gather_lanes(const Vec3* base, const std::uint32_t* idx) noexcept {
+  constexpr __mmask8 kXyz = 0x7;
+  const auto load = [&](int k) { return _mm256_maskz_loadu_pd(kXyz, &base[idx[k]].x); };
+  const auto pair = [&](int lo, int hi) {
+    return _mm512_insertf64x4(_mm512_castpd256_pd512(load(lo)), load(hi), 1);
+  };
+  // a_k = [x_k y_k z_k 0 | x_k+4 y_k+4 z_k+4 0]
+  const __m512d a0 = pair(0, 4), a1 = pair(1, 5), a2 = pair(2, 6), a3 = pair(3, 7);
+  // t0 = [x0 x1 z0 z1 | x4 x5 z4 z5], t1 = [y0 y1 0 0 | y4 y5 0 0]; t2, t3 the same for 2, 3
+  const __m512d t0 = _mm512_unpacklo_pd(a0, a1), t1 = _mm512_unpackhi_pd(a0, a1);
+  const __m512d t2 = _mm512_unpacklo_pd(a2, a3), t3 = _mm512_unpackhi_pd(a2, a3);
+  const __m512i first = _mm512_setr_epi64(0, 1, 8, 9, 4, 5, 12, 13);
+  const __m512i second = _mm512_setr_epi64(2, 3, 10, 11, 6, 7, 14, 15);
+  return {_mm512_permutex2var_pd(t0, first, t2), _mm512_permutex2var_pd(t1, first, t3),
+          _mm512_permutex2var_pd(t0, second, t2)};
+}
+
+inline __m256i load_indices(const std::uint32_t* idx) noexcept {
+  return _mm256_loadu_si256(reinterpret_cast<const __m256i*>(idx));
+}
+#endif
+
+} // namespace detail
+
+/// o_k = a - base[idx[k]] componentwise into ox, oy, oz, for k < len.
+MAGSPH_SCALAR_LOOPS inline void
+gather_differences(const Vec3 a, const std::uint32_t* __restrict idx, const std::size_t len,
+                   const Vec3* __restrict base, double* __restrict ox, double* __restrict oy,
+                   double* __restrict oz) noexcept {
+  std::size_t k = 0;
+#if MAGSPH_LANE_GATHER
+  const __m512d ax = _mm512_set1_pd(a.x), ay = _mm512_set1_pd(a.y), az = _mm512_set1_pd(a.z);
+  for (; k + detail::kGatherLanes <= len; k += detail::kGatherLanes) {
+    const detail::Lanes3 b = detail::gather_lanes(base, idx + k);
+    _mm512_storeu_pd(ox + k, _mm512_sub_pd(ax, b.x));
+    _mm512_storeu_pd(oy + k, _mm512_sub_pd(ay, b.y));
+    _mm512_storeu_pd(oz + k, _mm512_sub_pd(az, b.z));
+  }
+#endif
+  for (; k < len; ++k) {
+    const Vec3 b = base[idx[k]];
+    ox[k] = a.x - b.x, oy[k] = a.y - b.y, oz[k] = a.z - b.z;
+  }
+}
+
+/// The force pass's two pair sums for k < len, j = idx[k]:
+///   sum_inv_k = inv_di2 + inv_d2[j]          (1/d_i^2 + 1/d_j^2)
+///   sum_p_k   = p_over_di2 + p[j] inv_d2[j]  (P_i/d_i^2 + P_j/d_j^2)
+MAGSPH_SCALAR_LOOPS inline void
+gather_pair_sums(const double inv_di2, const double p_over_di2,
+                 const std::uint32_t* __restrict idx, const std::size_t len,
+                 const double* __restrict p, const double* __restrict inv_d2,
+                 double* __restrict sum_inv, double* __restrict sum_p) noexcept {
+  std::size_t k = 0;
+#if MAGSPH_LANE_GATHER
+  const __m512d inv_i = _mm512_set1_pd(inv_di2), p_i = _mm512_set1_pd(p_over_di2);
+  for (; k + detail::kGatherLanes <= len; k += detail::kGatherLanes) {
+    const __m256i j8 = detail::load_indices(idx + k);
+    const __m512d inv_j = _mm512_i32gather_pd(j8, inv_d2, 8);
+    const __m512d p_j = _mm512_i32gather_pd(j8, p, 8);
+    _mm512_storeu_pd(sum_inv + k, _mm512_add_pd(inv_i, inv_j));
+    _mm512_storeu_pd(sum_p + k, _mm512_add_pd(p_i, _mm512_mul_pd(p_j, inv_j)));
+  }
+#endif
+  for (; k < len; ++k) {
+    const std::uint32_t j = idx[k];
+    const double inv_j = inv_d2[j];
+    sum_inv[k] = inv_di2 + inv_j;
+    sum_p[k] = p_over_di2 + p[j] * inv_j;
+  }
+}
+
+} // namespace magsph
