@@ -95,9 +95,8 @@ gather_differences(const Vec3 a, const std::uint32_t* __restrict idx, const std:
 ///   sum_inv_k = inv_di2 + inv_d2[j]          (1/d_i^2 + 1/d_j^2)
 ///   sum_p_k   = p_over_di2 + p[j] inv_d2[j]  (P_i/d_i^2 + P_j/d_j^2)
 MAGSPH_SCALAR_LOOPS inline void
-gather_pair_sums(const double inv_di2, const double p_over_di2,
-                 const std::uint32_t* __restrict idx, const std::size_t len,
-                 const double* __restrict p, const double* __restrict inv_d2,
+gather_pair_sums(const double inv_di2, const double p_over_di2, const std::uint32_t* __restrict idx,
+                 const std::size_t len, const double* __restrict p, const double* __restrict inv_d2,
                  double* __restrict sum_inv, double* __restrict sum_p) noexcept {
   std::size_t k = 0;
 #if MAGSPH_LANE_GATHER
