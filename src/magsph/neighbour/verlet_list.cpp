@@ -91,6 +91,18 @@ std::uint16_t* encode(std::uint16_t* out, std::size_t i, std::uint32_t j) noexce
   return out;
 }
 
+/// Sorts [first, last) ascending: rows arrive as runs of cells whose particles are mostly in
+/// ascending order already, for which this beats std::sort at row lengths of ~60.
+template <class It> void insertion_sort(It first, It last) noexcept {
+  for (It it = first; it != last; ++it) {
+    const auto v = *it;
+    It hole = it;
+    for (; hole != first && *(hole - 1) > v; --hole)
+      *hole = *(hole - 1);
+    *hole = v;
+  }
+}
+
 std::size_t encoded_words(std::size_t i, std::uint32_t j) noexcept {
   return j - i <= 0xffff ? 1 : 3;
 }
@@ -126,9 +138,14 @@ void VerletList::build(std::span<const Vec3> x, int threads, std::span<const Kin
     for (std::size_t i = 0; i < n; ++i)
       cell_particles[fill[cell_of[i]]++] = std::uint32_t(i);
   }
+  // The positions in cell order, so that the candidate loop below reads them contiguously.
+  std::vector<Vec3> cell_x(n);
+  for (std::size_t s = 0; s < n; ++s)
+    cell_x[s] = x[cell_particles[s]];
 
   const double r2 = r_list * r_list;
-  // visit(i, f) calls f(j) for every j > i within r_list.
+  // visit(i, f) calls f(s0, s1) for ranges [s0, s1) of the cell order that together cover
+  // every cell that can hold a neighbour of i within r_list, each cell once.
   auto visit = [&](std::size_t i, auto&& f) {
     const Vec3& xi = x[i];
     const Reach rx = g.reach(g.cell_coord(xi, 0), 0), ry = g.reach(g.cell_coord(xi, 1), 1),
@@ -138,18 +155,45 @@ void VerletList::build(std::span<const Vec3> x, int threads, std::span<const Kin
         const double gap2 = rz.gap[a] * rz.gap[a] + ry.gap[b] * ry.gap[b];
         if (gap2 >= r2)
           continue;
+        // The x cells of one (y, z) row of cells that are consecutive in the grid are one
+        // range of the cell order: visit each run of them at once.
+        const std::size_t row_base =
+            (static_cast<std::size_t>(rz.coord[a]) * g.n[1] + ry.coord[b]) * g.n[0];
+        int run_first = -1, run_last = -1;
         for (int c = 0; c < rx.count; ++c) {
           if (gap2 + rx.gap[c] * rx.gap[c] >= r2)
             continue;
-          const std::size_t cell =
-              (static_cast<std::size_t>(rz.coord[a]) * g.n[1] + ry.coord[b]) * g.n[0] + rx.coord[c];
-          for (std::uint32_t s = cell_start[cell]; s < cell_start[cell + 1]; ++s) {
-            const std::uint32_t j = cell_particles[s];
-            if (j > i && norm2(box_.min_image(xi - x[j])) < r2)
-              f(j);
+          const int q = rx.coord[c];
+          if (run_first >= 0 && q == run_last + 1) {
+            run_last = q;
+            continue;
           }
+          if (run_first >= 0)
+            f(cell_start[row_base + run_first], cell_start[row_base + run_last + 1]);
+          run_first = run_last = q;
         }
+        if (run_first >= 0)
+          f(cell_start[row_base + run_first], cell_start[row_base + run_last + 1]);
       }
+  };
+  // The j > i within r_list of row i into row[0, count): every candidate is written and the
+  // count advanced by the test's outcome, without a branch (the tests are unpredictable).
+  auto gather_row = [&](std::size_t i, std::vector<std::uint32_t>& row) {
+    const Vec3 xi = x[i];
+    const auto self = static_cast<std::uint32_t>(i);
+    std::size_t count = 0;
+    visit(i, [&](std::uint32_t s0, std::uint32_t s1) {
+      if (row.size() < count + (s1 - s0))
+        row.resize(2 * (count + (s1 - s0)));
+      std::uint32_t* out = row.data();
+      for (std::uint32_t s = s0; s < s1; ++s) {
+        const std::uint32_t j = cell_particles[s];
+        out[count] = j;
+        count +=
+            static_cast<std::size_t>((j > self) & (norm2(box_.min_image(xi - cell_x[s])) < r2));
+      }
+    });
+    return count;
   };
 
   // One pass: each thread takes a contiguous block of rows, gathers each row, orders it
@@ -170,22 +214,22 @@ void VerletList::build(std::span<const Vec3> x, int threads, std::span<const Kin
     block[t] = lo;
     std::vector<std::uint16_t>& w = words[t];
     w.reserve((hi - lo) * 64);
-    std::vector<std::uint32_t> row;
+    std::vector<std::uint32_t> row(256);
     for (std::size_t i = lo; i < hi; ++i) {
-      row.clear();
-      visit(i, [&](std::uint32_t j) { row.push_back(j); });
-      const auto mid = std::partition(row.begin(), row.end(), is_fluid);
-      std::sort(row.begin(), mid);
-      std::sort(mid, row.end());
-      fluid_count_[i] = static_cast<std::uint16_t>(mid - row.begin()); // checked below
-      for (const std::uint32_t j : row) {
+      const std::size_t m = gather_row(i, row);
+      const auto first = row.begin(), last = row.begin() + static_cast<std::ptrdiff_t>(m);
+      const auto mid = std::partition(first, last, is_fluid);
+      insertion_sort(first, mid);
+      insertion_sort(mid, last);
+      fluid_count_[i] = static_cast<std::uint16_t>(mid - first); // checked below
+      for (auto it = first; it != last; ++it) {
         const std::size_t at = w.size();
-        w.resize(at + encoded_words(i, j));
-        encode(w.data() + at, i, j);
+        w.resize(at + encoded_words(i, *it));
+        encode(w.data() + at, i, *it);
       }
       offset_[i + 1] = static_cast<std::uint32_t>(w.size()); // the total is checked below
-      pairs += row.size();
-      longest = std::max(longest, row.size());
+      pairs += m;
+      longest = std::max(longest, m);
     }
   }
   if (longest > 0xffff)
