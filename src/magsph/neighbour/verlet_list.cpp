@@ -177,7 +177,8 @@ void VerletList::build(std::span<const Vec3> x, int threads, std::span<const Kin
       }
   };
   // The j > i within r_list of row i into row[0, count): every candidate is written and the
-  // count advanced by the test's outcome, without a branch (the tests are unpredictable).
+  // count advanced by the test's outcome, without a branch. (Measured alone, against the
+  // branching loop, this bought nothing; the ranges and the insertion sort below did.)
   auto gather_row = [&](std::size_t i, std::vector<std::uint32_t>& row) {
     const Vec3 xi = x[i];
     const auto self = static_cast<std::uint32_t>(i);
