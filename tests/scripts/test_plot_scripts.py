@@ -4,7 +4,8 @@ average of eta(t) = 0.9 + 0.3 cos(2 omega t) over whole field periods is 0.9, a 
 fraction of 3 unit beads in a 10 x 5 x 10 box is 4 pi / 500, a Mason number is
 6 pi eta0 a^2 gamma_dot / F0, realisations combine into their mean and sample standard
 deviation, and the rigid-chain law A - s B / ratio fitted to exact co-rotating points returns
-their A and B and predicts the counter-rotating ones. Run by ctest (label unit); exits non-zero
+their A and B and predicts the counter-rotating ones, and the shear moment of a lattice at rest
+is 0.8822 at every fluid particle (solvent_moment.py). Run by ctest (label unit); exits non-zero
 on the first failure."""
 import math
 import os
@@ -107,6 +108,28 @@ def checks(tmp):
     check(f"{a:.4f} -+ {b:.4f} / ratio" in out, f"rigid-chain fit over ratio <= 1: A = {a}, B = {b}")
     check("-0.1000" in out and "+0.0300" in out,
           "rigid-chain law: the excluded co row 0.1 below it, the counter row 0.03 above it")
+
+    # solvent_moment.py on a checkpoint of the lattice at rest between walls: every fluid
+    # particle's shear moment is the lattice's, 0.882 (lattice_shear_moment(1, false)), and the
+    # solvent estimate 0.882 / 0.9269.
+    import h5py
+    import numpy as np
+    dx, n, nz, layers = 0.5, 8, 12, 3
+    ks = np.arange(-layers, nz + layers)
+    sites = np.array([((i + 0.5) * dx, (j + 0.5) * dx, (k + 0.5) * dx)
+                      for k in ks for j in range(n) for i in range(n)])
+    ckpt = os.path.join(tmp, "checkpoint.h5")
+    with h5py.File(ckpt, "w") as f:
+        f["particles/x"] = sites
+        f["bodies/position"] = np.zeros((2, 3))
+        f.attrs["config"] = (f"[box]\nkind = \"walls\"\nlx = {n * dx}\nly = {n * dx}\n"
+                             f"lz = {nz * dx}\n[fluid]\ndx = {dx}\n")
+    out = run("solvent_moment.py", ckpt, "--layers", "4")
+    check(f"{n * n * nz} fluid particles" in out and "S mean 0.8822" in out
+          and "off the lattice planes 0.00" in out,
+          "solvent_moment: the lattice at rest has S = 0.8822 everywhere, no particle off its plane")
+    check(f"eta_solvent/eta0 = {0.8822 / 0.9269:.4f}" in out,
+          f"solvent_moment: eta_solvent/eta0 = 0.8822 / 0.9269 = {0.8822 / 0.9269:.4f}")
 
 
 if __name__ == "__main__":

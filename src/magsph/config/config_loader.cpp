@@ -218,6 +218,7 @@ SimulationParams read_params(ConfigReader& reader) {
   p.flow.initial =
       flow.one_of("initial", p.flow.initial,
                   {{"rest", FlowParams::Initial::Rest}, {"shear", FlowParams::Initial::Shear}});
+  p.flow.jitter = flow.get("jitter", p.flow.jitter, in_range(0.0, 0.3));
   flow.reject_unknown_keys();
 
   Section time = root.section("time");
@@ -379,6 +380,8 @@ std::string to_toml(const SimulationParams& p) {
   w.key("initial",
         std::string(p.flow.initial == FlowParams::Initial::Shear ? "\"shear\"" : "\"rest\""),
         "initial fluid velocity: \"rest\" or \"shear\" (u_x = gamma_dot (z - Lz/2))");
+  w.key("jitter", p.flow.jitter,
+        "fluid particles start up to jitter * dx off their sites, in [0, 0.3]");
 
   w.table("time");
   w.key("dt", p.time.dt, "[T] time step; default: the stability bound");

@@ -66,6 +66,9 @@ struct FlowParams {
   double shear_rate = 0.0;         ///< [T^-1] gamma_dot; walls move at -+U, U = gamma_dot Lz / 2
   Vec3 body_force{};               ///< [L T^-2] uniform acceleration on the fluid (Poiseuille)
   double reference_velocity = 0.0; ///< [L T^-1] extra velocity scale for the c_s default
+  /// Fluid particles start displaced from their lattice sites by up to jitter * dx per
+  /// component (uniform, fixed seed): a disordered fluid, as a sheared suspension's becomes.
+  double jitter = 0.0;
 };
 
 /// How a rigid body moves (DESIGN.md §1, "Solids").

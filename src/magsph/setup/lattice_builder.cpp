@@ -1,5 +1,7 @@
 #include "magsph/setup/lattice_builder.hpp"
 
+#include <random>
+
 #include "magsph/setup/bead_builder.hpp"
 
 namespace magsph {
@@ -20,6 +22,24 @@ void add_wall(InitialState& s, int index, double z0, double normal_z, double spe
   wall.surface_offsets = {Vec3{}};
   const int b = s.bodies.add(wall);
   s.bodies.own_surface(b, index);
+}
+
+/// Moves each fluid particle off its site by a uniform random amount in [-jitter dx, jitter dx]
+/// per component, unless that would bring it within dx/4 of a surface (a wall or a bead).
+void jitter_fluid(double jitter, double dx, InitialState& s) {
+  std::mt19937_64 rng(1);
+  std::uniform_real_distribution<double> shift(-jitter * dx, jitter * dx);
+  ParticleStore& q = s.particles;
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    const Vec3 moved = s.box.wrap(q.x[i] + Vec3{shift(rng), shift(rng), shift(rng)});
+    if (q.kind[i] != Kind::Fluid)
+      continue;
+    bool clear = true;
+    for (const BodyGeometry& b : s.surfaces)
+      clear = clear && b.outside_distance(s.box.separation(moved, b.origin)) >= 0.25 * dx;
+    if (clear)
+      q.x[i] = moved;
+  }
 }
 
 } // namespace
@@ -61,6 +81,8 @@ InitialState build_lattice(const SimulationParams& p, const DerivedQuantities& q
       }
   }
   add_beads(p, s);
+  if (p.flow.jitter > 0.0)
+    jitter_fluid(p.flow.jitter, dx, s);
   return s;
 }
 

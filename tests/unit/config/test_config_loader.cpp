@@ -168,6 +168,7 @@ TEST(ConfigLoader, OutOfRangeValuesReportTheValueReceived) {
       {"[flow]\nshear_rate = nan", "flow.shear_rate: must be finite (got nan)"},
       {"[flow]\nbody_force = [0, inf, 0]", "flow.body_force: component y must be finite (got inf)"},
       {"[flow]\nreference_velocity = -1", "flow.reference_velocity: must be >= 0 (got -1)"},
+      {"[flow]\njitter = 0.5", "flow.jitter: must be in [0, 0.3] (got 0.5)"},
       {"[time]\ndt = 0.0", "time.dt: must be > 0 (got 0)"},
       {"[time]\nend_time = -2", "time.end_time: must be > 0 (got -2)"},
       {"[time]\ndt_safety = 1.5", "time.dt_safety: must be in (0, 1] (got 1.5)"},

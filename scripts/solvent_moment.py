@@ -1,0 +1,122 @@
+#!/usr/bin/env python3
+"""The SPH solvent's own shear viscosity, read from a particle configuration.
+
+The shear viscosity of eq. (1) for flow along x with gradient along z is set by the discrete
+moment S_i = -5 sum_j W'(r_ij) x_ij^2 z_ij^2 / r_ij^3 / d_i^2 (lengths in units of dx, h = dx,
+d_i = sum_j W_ij; docs/MODEL.md, "Lattice viscosity"): 0.882 on the lattice at rest, 0.927
+averaged over the registry of sliding lattice layers (what the default viscosity correction
+divides by), and other values once the fluid has lost its lattice order. This script computes
+S_i for every fluid particle of a checkpoint (or a snapshot with the "kind" field), averages
+it over layers of z, and estimates the solvent viscosity the wall force sees as the layers'
+series (harmonic) mean over 0.927: eta_solvent / eta0. It also prints the fraction of fluid
+particles more than 0.1 dx off the lattice planes in y or z (which the undisturbed shear does
+not move), a measure of the disorder.
+
+  /usr/bin/python3 scripts/solvent_moment.py RUN/checkpoint.h5 [--layers N]
+"""
+import argparse
+import sys
+import tomllib
+
+import h5py
+import numpy as np
+
+SLIDING_LATTICE_MOMENT = 0.9269  # lattice_shear_moment(1, sliding) in src/magsph/setup/derived.cpp
+
+
+def quintic(q):
+    """W and dW/dq of the quintic spline at h = 1 (DESIGN.md §1)."""
+    s = 1.0 / (120.0 * np.pi)
+    w = (np.where(q < 3, (3 - q) ** 5, 0) - 6 * np.where(q < 2, (2 - q) ** 5, 0)
+         + 15 * np.where(q < 1, (1 - q) ** 5, 0))
+    dw = (-5 * np.where(q < 3, (3 - q) ** 4, 0) + 30 * np.where(q < 2, (2 - q) ** 4, 0)
+          - 75 * np.where(q < 1, (1 - q) ** 4, 0))
+    return s * w, s * dw
+
+
+def load(path):
+    """Positions in units of dx, box lengths, periodicity, a fluid mask."""
+    with h5py.File(path, "r") as f:
+        x = f["particles/x"][:]
+        if "config" in f.attrs:  # a checkpoint
+            cfg = tomllib.loads(f.attrs["config"])
+            box, dx = cfg["box"], cfg["fluid"]["dx"]
+            if cfg["fluid"].get("h_over_dx", 1.0) != 1.0:
+                sys.exit(f"{path}: h_over_dx != 1 is not handled")
+            lengths = np.array([box["lx"], box["ly"], box["lz"]])
+            walls = box["kind"] == "walls"
+            bodies = f["bodies/position"][:]
+            beads = cfg.get("beads", {}).get("bead", [])
+            centres = bodies[2:] if walls else bodies
+            fluid = np.ones(len(x), bool)
+            if walls:
+                fluid &= (x[:, 2] > 0) & (x[:, 2] < lengths[2])
+            if len(centres) == len(beads):
+                for c, b in zip(centres, beads):
+                    d = x - c
+                    d[:, :2] -= lengths[:2] * np.round(d[:, :2] / lengths[:2])
+                    fluid &= np.linalg.norm(d, axis=1) >= b["radius"]
+            elif beads:
+                print(f"{path}: bodies do not map onto beads one to one; bead particles are "
+                      "not excluded", file=sys.stderr)
+        else:  # a snapshot
+            if "kind" not in f["particles"]:
+                sys.exit(f"{path}: a snapshot needs the 'kind' field (output.snapshot_fields)")
+            dx = float(f.attrs["dx"])
+            lengths = np.array([float(f.attrs[k]) for k in ("lx", "ly", "lz")])
+            fluid = f["particles/kind"][:] == 0
+            walls = bool(np.any(~fluid & ((x[:, 2] < 0) | (x[:, 2] > lengths[2]))))
+    periodic = np.array([True, True, not walls])
+    return x / dx, lengths / dx, periodic, fluid
+
+
+def moments(x, lengths, periodic, fluid, chunk=256):
+    """S_i for the fluid particles (lattice units, h = 1, cut-off 3)."""
+    idx = np.where(fluid)[0]
+    idx = idx[np.argsort(x[idx, 2], kind="stable")]  # chunks of nearby z
+    order = np.argsort(x[:, 2], kind="stable")
+    zs = x[order, 2]
+    out = np.empty(len(idx))
+    for start in range(0, len(idx), chunk):
+        rows = idx[start:start + chunk]
+        if periodic[2]:
+            cand = order
+        else:  # only the slab within the cut-off of the chunk's z range
+            lo = np.searchsorted(zs, x[rows, 2].min() - 3.0)
+            hi = np.searchsorted(zs, x[rows, 2].max() + 3.0, side="right")
+            cand = order[lo:hi]
+        r = x[rows, None, :] - x[None, cand, :]
+        for a in range(3):
+            if periodic[a]:
+                r[..., a] -= lengths[a] * np.round(r[..., a] / lengths[a])
+        d = np.sqrt(np.einsum("ijk,ijk->ij", r, r))
+        w, dw = quintic(d)
+        dens = w.sum(axis=1)
+        safe = np.where(d > 0, d, 1.0)
+        m = np.where(d > 0, dw * r[..., 0] ** 2 * r[..., 2] ** 2 / safe ** 3, 0.0)
+        out[start:start + len(rows)] = -5.0 * m.sum(axis=1) / dens ** 2
+    return idx, out
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("files", nargs="+", help="checkpoint.h5 or snapshot files")
+    ap.add_argument("--layers", type=int, default=10, help="layers of z for the series mean")
+    args = ap.parse_args()
+    for path in args.files:
+        x, lengths, periodic, fluid = load(path)
+        idx, s = moments(x, lengths, periodic, fluid)
+        z = x[idx, 2]
+        off = np.abs((x[idx, 1:] - 0.5 + 0.5) % 1.0 - 0.5).max(axis=1)
+        edges = np.linspace(z.min(), z.max() + 1e-9, args.layers + 1)
+        layer = np.array([s[(z >= lo) & (z < hi)].mean() for lo, hi in zip(edges, edges[1:])])
+        series = 1.0 / np.mean(1.0 / layer)
+        print(f"{path}: {len(idx)} fluid particles, S mean {s.mean():.4f}, "
+              f"off the lattice planes {np.mean(off > 0.1):.2f}")
+        print("  S by layer of z: " + " ".join(f"{v:.3f}" for v in layer))
+        print(f"  eta_solvent/eta0 = {series / SLIDING_LATTICE_MOMENT:.4f} "
+              f"(series mean {series:.4f} over the sliding lattice's {SLIDING_LATTICE_MOMENT})")
+
+
+if __name__ == "__main__":
+    main()
