@@ -107,7 +107,9 @@ def main():
         x, lengths, periodic, fluid = load(path)
         idx, s = moments(x, lengths, periodic, fluid)
         z = x[idx, 2]
-        off = np.abs((x[idx, 1:] - 0.5 + 0.5) % 1.0 - 0.5).max(axis=1)
+        # distance of y and z from the nearest lattice plane (sites at (k + 1/2) dx)
+        yz = x[idx, 1:] - 0.5
+        off = np.abs(yz - np.round(yz)).max(axis=1)
         edges = np.linspace(z.min(), z.max() + 1e-9, args.layers + 1)
         layer = np.array([s[(z >= lo) & (z < hi)].mean() for lo, hi in zip(edges, edges[1:])])
         series = 1.0 / np.mean(1.0 / layer)
