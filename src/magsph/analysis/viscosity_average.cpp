@@ -89,12 +89,14 @@ ViscosityAverage average_viscosity(std::span<const double> t, std::span<const do
                                     empty - counts.begin() + 1, r.blocks, r.method, spacing));
   r.mean = total / static_cast<double>(r.samples);
   double block_mean = 0.0;
-  for (std::size_t k = 0; k < sums.size(); ++k)
-    block_mean += sums[k] / static_cast<double>(counts[k]);
+  for (std::size_t k = 0; k < sums.size(); ++k) {
+    r.block_means.push_back(sums[k] / static_cast<double>(counts[k]));
+    block_mean += r.block_means.back();
+  }
   block_mean /= r.blocks;
   double squares = 0.0;
-  for (std::size_t k = 0; k < sums.size(); ++k)
-    squares += std::pow(sums[k] / static_cast<double>(counts[k]) - block_mean, 2);
+  for (const double b : r.block_means)
+    squares += std::pow(b - block_mean, 2);
   r.error = std::sqrt(squares / (r.blocks - 1) / r.blocks);
   return r;
 }

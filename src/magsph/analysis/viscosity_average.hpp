@@ -56,6 +56,7 @@ struct ViscosityAverage {
   double window_start = 0.0; ///< [T] the window is (window_start, window_end]
   double window_end = 0.0;   ///< [T] the time of the last sample
   std::string method;        ///< how the blocks were chosen, in words
+  std::vector<double> block_means; ///< the mean of each block, earliest first
 };
 
 /// The average of \p y (eta/eta0) sampled at increasing times \p t. Throws AnalysisError when

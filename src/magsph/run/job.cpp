@@ -113,6 +113,20 @@ JobResult run_job(const JobOptions& o) {
     if (o.log)
       *o.log << fmt::format("resuming at step {} (t = {:.6g}) from {}\n", *resume_step,
                             checkpoint->state.time, checkpoint->path);
+    // Overrides given on resume (a later time.end_time, say) become the run's configuration:
+    // the directory then says what its last part was run with, and a later resume goes on
+    // from there.
+    if (!o.overrides.empty()) {
+      write_text(dir / "config.resolved.toml", config_text);
+      std::string list;
+      for (const std::string& s : o.overrides) {
+        std::string quoted = "\"";
+        for (const char c : s)
+          quoted += c == '"' || c == '\\' ? std::string{'\\', c} : std::string(1, c);
+        list += (list.empty() ? "" : ", ") + quoted + "\"";
+      }
+      record.resumed += fmt::format("resumed_with = [{}]\n", list);
+    }
   } else {
     fs::create_directories(dir);
     write_text(dir / "config.resolved.toml", config_text);

@@ -25,6 +25,10 @@ using detail::Section;
 
 /// More runs than this is a typo in a range, not a sweep.
 constexpr std::size_t kMaxRuns = 100000;
+/// Not part of run names: a run taken on to a later end time is the same run (the index keeps
+/// names unique), so raising it in the sweep file extends the runs instead of starting new ones.
+constexpr std::string_view kUnnamedKey = "time.end_time";
+
 /// Longest label of one value in a run name.
 constexpr std::size_t kMaxLabel = 40;
 
@@ -228,7 +232,8 @@ SweepFile parse_sweep_file(std::string_view text, const std::string& path) {
   Section set = r.section("set");
   Section parameters = r.section("parameters");
   Section summary = r.section("summary");
-  s.transient = summary.optional<double>("transient", non_negative());
+  s.summary.transient = summary.optional<double>("transient", non_negative());
+  s.summary.transient_strain = summary.optional<double>("transient_strain", non_negative());
   summary.reject_unknown_keys();
   r.reject_unknown_keys();
   if (const auto* t = root.get_as<toml::table>("set"))
@@ -273,7 +278,8 @@ std::vector<SweepRun> expand_sweep(const SweepFile& s) {
       const SweepParameter& p = s.parameters[k];
       const SweepValue& v = p.values[run.choice[k]];
       const std::string leaf = p.key.substr(p.key.rfind('.') + 1);
-      run.name += "_" + leaf + "=" + v.label.substr(0, kMaxLabel);
+      if (p.key != kUnnamedKey)
+        run.name += "_" + leaf + "=" + v.label.substr(0, kMaxLabel);
       run.overrides.push_back(p.key + "=" + v.toml);
     }
     run.overrides.push_back(fmt::format("run.threads={}", s.threads_per_run));

@@ -39,6 +39,13 @@ enum class SweepCombine {
   Zip,  ///< the k-th value of every key together; all lists of one length
 };
 
+/// The [summary] table: what the averages of summary.csv discard.
+struct SummaryOptions {
+  std::optional<double> transient; ///< [T]; default: one field period, else 25% of the run
+  /// A shear strain gamma_dot t also discarded: the transient is at least this / gamma_dot.
+  std::optional<double> transient_strain;
+};
+
 struct SweepFile {
   std::string path;   ///< the sweep file, as given
   std::string base;   ///< the base configuration, resolved against the sweep file's folder
@@ -48,7 +55,7 @@ struct SweepFile {
   int threads_per_run = 1;                ///< run.threads of every run
   std::vector<SweepSetting> set;          ///< in file order
   std::vector<SweepParameter> parameters; ///< in file order
-  std::optional<double> transient;        ///< [T] for the summary's averages
+  SummaryOptions summary;                 ///< for the summary's averages
 };
 
 /// One run of a sweep.

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <map>
 #include <sstream>
@@ -39,9 +40,9 @@ const SweepValue* origin(const SweepFile& sweep, const SweepRun& run, const std:
 
 /// The issues of one run's configuration; those of overrides located in the sweep file.
 std::vector<ConfigIssue> run_issues(const SweepFile& sweep, const SweepRun& run,
-                                    std::string& resolved) {
+                                    SimulationParams& resolved) {
   try {
-    resolved = to_toml(load_config(sweep.base, run.overrides));
+    resolved = load_config(sweep.base, run.overrides);
     return {};
   } catch (const ConfigError& e) {
     std::vector<ConfigIssue> issues = e.issues();
@@ -95,6 +96,8 @@ const char* action_name(RunAction action) {
     return "start (--force)";
   case RunAction::Resume:
     return "resume";
+  case RunAction::Extend:
+    return "extend";
   case RunAction::Skip:
     break;
   }
@@ -122,7 +125,7 @@ SweepPlan plan_sweep(const SweepFile& sweep, std::optional<int> jobs) {
   // Every run's issues, and for each distinct issue the runs that have it.
   std::vector<std::pair<std::string, ConfigIssue>> issues; // (run name, issue) in run order
   std::map<std::string, std::size_t> runs_with;            // issue text -> number of runs
-  std::vector<std::string> resolved;
+  std::vector<SimulationParams> resolved;
   for (SweepRun& run : expand_sweep(sweep)) {
     resolved.emplace_back();
     for (ConfigIssue& issue : run_issues(sweep, run, resolved.back())) {
@@ -154,11 +157,21 @@ SweepPlan plan_sweep(const SweepFile& sweep, std::optional<int> jobs) {
     PlannedRun& p = plan.runs[k];
     p.action = run_action(p.dir);
     if (p.action != RunAction::Skip && p.action != RunAction::Resume)
-      continue;
+      continue; // (run_action() never gives Extend)
     std::string difference;
     try {
       const std::string path = (fs::path(p.dir) / "config.resolved.toml").string();
-      difference = first_difference(to_toml(load_config(path)), resolved[k]);
+      SimulationParams here = load_config(path);
+      const double wanted = resolved[k].time.end_time, had = here.time.end_time;
+      if (std::abs(wanted - had) > 1e-12 * std::max(std::abs(wanted), std::abs(had))) {
+        if (p.action == RunAction::Resume || wanted > had) {
+          p.end_time = wanted;
+          if (p.action == RunAction::Skip)
+            p.action = RunAction::Extend;
+          here.time.end_time = wanted; // not a difference to warn about
+        }
+      }
+      difference = first_difference(to_toml(here), to_toml(resolved[k]));
     } catch (const Error& e) {
       difference = e.what();
     }

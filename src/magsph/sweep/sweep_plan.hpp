@@ -16,11 +16,12 @@ enum class RunAction {
   StartForce, ///< a directory without a checkpoint: start afresh with --force
   Resume,     ///< a checkpoint of an unfinished run: `magsph run --resume DIR`
   Skip,       ///< run.toml says status = "completed"
+  Extend,     ///< completed, but the sweep now asks for a later time.end_time: resume to it
 };
 
 const char* action_name(RunAction action);
 
-/// What \p dir holds, as above.
+/// What \p dir holds, as above (never Extend: that needs the sweep's end time).
 RunAction run_action(const std::string& dir);
 
 struct PlannedRun {
@@ -28,6 +29,9 @@ struct PlannedRun {
   std::string dir; ///< output/name
   std::string log; ///< output/logs/name.log: the run's stdout and stderr
   RunAction action = RunAction::Start;
+  /// Resume and Extend: the sweep's time.end_time when the run's own differs from it (the
+  /// sweep's wins: `--resume DIR --set time.end_time=...`)
+  std::optional<double> end_time;
 };
 
 struct SweepPlan {

@@ -20,6 +20,7 @@
 #include <thread>
 #include <vector>
 
+#include "magsph/config/config_reader.hpp"
 #include "magsph/core/error.hpp"
 #include "magsph/run/runner.hpp"
 #include "magsph/sweep/sweep_plan.hpp"
@@ -37,8 +38,14 @@ constexpr std::chrono::milliseconds kPoll{50};
 /// The command line of one run.
 std::vector<std::string> command(const std::string& exe, const SweepFile& sweep,
                                  const PlannedRun& p) {
-  if (p.action == RunAction::Resume)
-    return {exe, "run", "--resume", p.dir};
+  if (p.action == RunAction::Resume || p.action == RunAction::Extend) {
+    std::vector<std::string> argv{exe, "run", "--resume", p.dir};
+    if (p.end_time) {
+      argv.emplace_back("--set");
+      argv.push_back("time.end_time=" + detail::toml_float(*p.end_time));
+    }
+    return argv;
+  }
   std::vector<std::string> argv{exe, "run", sweep.base, "-o", p.dir};
   if (p.action == RunAction::StartForce)
     argv.emplace_back("--force");
@@ -101,8 +108,9 @@ void list(const SweepPlan& plan, std::ostream& out) {
   for (const PlannedRun& p : plan.runs)
     width = std::max(width, p.run.name.size());
   for (const PlannedRun& p : plan.runs)
-    out << fmt::format("  {:<16}  {:<{}}  {}\n", action_name(p.action), p.run.name, width,
-                       joined(p.run.overrides, fixed, p.run.overrides.size() - 1));
+    out << fmt::format("  {:<16}  {:<{}}  {}{}\n", action_name(p.action), p.run.name, width,
+                       joined(p.run.overrides, fixed, p.run.overrides.size() - 1),
+                       p.end_time ? fmt::format("  (to t = {:.6g} [T])", *p.end_time) : "");
 }
 
 /// An exclusive lock on OUTPUT/.sweep.lock for the life of the sweep, so that two sweeps do not

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <ostream>
@@ -46,7 +48,7 @@ bool has_breakup(const fs::path& breakups) {
 
 } // namespace
 
-SweepRow summarise_run(const std::string& dir, std::optional<double> transient) {
+SweepRow summarise_run(const std::string& dir, const SummaryOptions& options) {
   SweepRow row;
   const fs::path d(dir);
   const RunRecord record = read_run_record(dir);
@@ -58,9 +60,21 @@ SweepRow summarise_run(const std::string& dir, std::optional<double> transient) 
       row.note = "not completed";
       return row;
     }
-    row.period = field_period(load_config((d / "config.resolved.toml").string()).magnetics);
+    const SimulationParams p = load_config((d / "config.resolved.toml").string());
+    row.period = field_period(p.magnetics);
+    row.shear_rate = p.flow.shear_rate;
     const ViscositySeries s = read_viscosity_series((d / "series.csv").string());
+    std::optional<double> transient = options.transient;
+    if (options.transient_strain && row.shear_rate != 0.0)
+      transient = std::max(transient.value_or(row.period > 0.0 ? row.period : 0.0),
+                           *options.transient_strain / std::abs(row.shear_rate));
     row.average = average_viscosity(s.t, s.eta, {.period = row.period, .transient = transient});
+    if (row.period > 0.0) {
+      const ViscosityAverage all =
+          average_viscosity(s.t, s.eta, {.period = row.period, .transient = 0.0});
+      if (all.whole_periods)
+        row.period_means = all.block_means;
+    }
   } catch (const Error& e) {
     row.note = e.what();
   }
@@ -72,7 +86,8 @@ std::string summary_csv(const SweepPlan& plan, const std::vector<SweepRow>& rows
   for (const SweepParameter& p : plan.sweep.parameters)
     out += "," + field(p.key);
   out += ",eta_over_eta0_mean,eta_over_eta0_error,eta_over_eta0_min,eta_over_eta0_max,n_blocks,"
-         "averaged_over,field_period[T],broken,wall_seconds,status\n";
+         "averaged_over,field_period[T],broken,wall_seconds,status,transient[T],transient_strain,"
+         "period_means\n";
   for (std::size_t k = 0; k < plan.runs.size(); ++k) {
     const SweepRun& run = plan.runs[k].run;
     const SweepRow& row = rows.at(k);
@@ -86,8 +101,17 @@ std::string summary_csv(const SweepPlan& plan, const std::vector<SweepRow>& rows
                          number(a->max), a->blocks, a->whole_periods ? "periods" : "equal_blocks");
     else
       out += ",,,,,,";
-    out += fmt::format(",{},{},{},{}\n", number(row.period), row.broken ? 1 : 0,
+    out += fmt::format(",{},{},{},{}", number(row.period), row.broken ? 1 : 0,
                        row.wall_seconds ? number(*row.wall_seconds) : "", field(row.status));
+    if (const auto& a = row.average)
+      out += fmt::format(",{},{}", number(a->transient),
+                         number(a->transient * std::abs(row.shear_rate)));
+    else
+      out += ",,";
+    std::string means;
+    for (const double m : row.period_means)
+      means += (means.empty() ? "" : ";") + fmt::format("{:.6g}", m);
+    out += "," + means + "\n";
   }
   return out;
 }
@@ -96,7 +120,7 @@ std::string write_summary(const SweepPlan& plan, const std::vector<std::string>&
                           std::ostream* log) {
   std::vector<SweepRow> rows;
   for (std::size_t k = 0; k < plan.runs.size(); ++k) {
-    rows.push_back(summarise_run(plan.runs[k].dir, plan.sweep.transient));
+    rows.push_back(summarise_run(plan.runs[k].dir, plan.sweep.summary));
     if (k < status.size() && !status[k].empty())
       rows.back().status = status[k];
     if (log && !rows.back().average && rows.back().status == "completed")

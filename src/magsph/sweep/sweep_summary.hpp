@@ -18,13 +18,17 @@ struct SweepRow {
   std::string status; ///< run.toml's status; "failed" or "pending" as the runner saw it
   std::optional<ViscosityAverage> average; ///< completed runs with an eta series only
   double period = 0.0;                     ///< [T] field period used; 0: none
-  bool broken = false;                     ///< breakups.csv has a row with event = +1
-  std::optional<double> wall_seconds;      ///< from run.toml
-  std::string note;                        ///< why there is no average, if there is none
+  double shear_rate = 0.0;                 ///< [T^-1] gamma_dot of the run's walls
+  /// eta/eta0 over each whole field period counted back from the last sample, from the
+  /// first sample on (transient included), earliest first: how the run settled
+  std::vector<double> period_means;
+  bool broken = false;                ///< breakups.csv has a row with event = +1
+  std::optional<double> wall_seconds; ///< from run.toml
+  std::string note;                   ///< why there is no average, if there is none
 };
 
-/// The row of the run in \p dir; \p transient as in the [summary] table.
-SweepRow summarise_run(const std::string& dir, std::optional<double> transient);
+/// The row of the run in \p dir, averaged as \p options (the [summary] table) says.
+SweepRow summarise_run(const std::string& dir, const SummaryOptions& options);
 
 /// The text of summary.csv: a header, then one line per run of \p plan.
 std::string summary_csv(const SweepPlan& plan, const std::vector<SweepRow>& rows);

@@ -61,6 +61,19 @@ TEST(ViscosityAverage, TransientIsExcluded) {
   EXPECT_GT(average_viscosity(s.t, s.y, {.period = period, .transient = {}}).mean, 2.5);
 }
 
+TEST(ViscosityAverage, BlockMeansFollowAClimbPeriodByPeriod) {
+  // A sine on a ramp 0.1 t: period k (t in (k, k + 1]) averages to 1 + 0.1 (k + 1/2), so the
+  // block means show the climb the overall mean and its error bar hide.
+  const Series s = sample(0.01, 6.0, [](double t) { return 1.0 + 0.1 * t + std::sin(2 * pi * t); });
+  const ViscosityAverage a = average_viscosity(s.t, s.y, {.period = 1.0, .transient = 2.0});
+  ASSERT_EQ(a.block_means.size(), 4u);
+  for (std::size_t k = 0; k < 4; ++k) // block k is period k + 2; a sample every 0.01
+    EXPECT_NEAR(a.block_means[k], 1.0 + 0.1 * (static_cast<double>(k) + 2.5), 2e-3) << k;
+  const ViscosityAverage all = average_viscosity(s.t, s.y, {.period = 1.0, .transient = 0.0});
+  ASSERT_EQ(all.block_means.size(), 6u);
+  EXPECT_DOUBLE_EQ(all.block_means[5], a.block_means[3]);
+}
+
 TEST(ViscosityAverage, WithoutAPeriodEightEqualBlocksAfterAQuarterOfTheRun) {
   const Series s = sample(0.1, 40.0, [](double t) { return t < 9.0 ? -7.0 : 3.0; });
   const ViscosityAverage a = average_viscosity(s.t, s.y);

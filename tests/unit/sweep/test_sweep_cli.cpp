@@ -66,7 +66,8 @@ TEST(SweepCli, RunsEveryRunWritesTheSummaryAndSkipsFinishedRuns) {
   EXPECT_EQ(rows[0], (std::vector<std::string>{
                          "index", "name", "fluid.eta0", "eta_over_eta0_mean", "eta_over_eta0_error",
                          "eta_over_eta0_min", "eta_over_eta0_max", "n_blocks", "averaged_over",
-                         "field_period[T]", "broken", "wall_seconds", "status"}));
+                         "field_period[T]", "broken", "wall_seconds", "status", "transient[T]",
+                         "transient_strain", "period_means"}));
   for (std::size_t r = 1; r < rows.size(); ++r) {
     ASSERT_EQ(rows[r].size(), rows[0].size()) << summary;
     EXPECT_EQ(rows[r][0], std::to_string(r - 1));
@@ -75,6 +76,8 @@ TEST(SweepCli, RunsEveryRunWritesTheSummaryAndSkipsFinishedRuns) {
     EXPECT_EQ(rows[r][9], "0");
     EXPECT_EQ(rows[r][10], "0");
     EXPECT_EQ(rows[r][12], "completed");
+    EXPECT_GT(std::stod(rows[r][13]), 0.0); // a quarter of the run, without a field
+    EXPECT_EQ(rows[r][15], "");             // no field, no period means
     const double mean = std::stod(rows[r][3]), lo = std::stod(rows[r][5]),
                  hi = std::stod(rows[r][6]);
     EXPECT_LE(lo, mean);
@@ -111,6 +114,39 @@ TEST(SweepCli, AnInterruptedRunIsResumed) {
             std::string::npos);
   EXPECT_NE(read_text(dir.path() / "out" / "summary.csv").find("0000_eta0=0.5,0.5,"),
             std::string::npos);
+}
+
+TEST(SweepCli, ALaterEndTimeExtendsCompletedRunsFromTheirCheckpoints) {
+  TempDir dir;
+  const std::string sweep = write_sweep(dir.path(), kTwoRuns);
+  ASSERT_EQ(run_cli("sweep " + sweep).code, 0);
+  const fs::path run = dir.path() / "out" / "0000_eta0=0.5";
+  const std::string before = read_text(run / "series.csv");
+
+  std::string longer = kTwoRuns;
+  longer.replace(longer.find("0.02"), 4, "0.03");
+  write_sweep(dir.path(), longer);
+  const auto dry = run_cli("sweep --dry-run " + sweep);
+  ASSERT_EQ(dry.code, 0) << dry.output;
+  EXPECT_NE(dry.output.find("extend            0000_eta0=0.5"), std::string::npos) << dry.output;
+  EXPECT_NE(dry.output.find("(to t = 0.03 [T])"), std::string::npos) << dry.output;
+  EXPECT_EQ(dry.output.find("warning"), std::string::npos) << dry.output; // not a difference
+
+  const auto r = run_cli("sweep " + sweep);
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("start  0000_eta0=0.5 (extend)"), std::string::npos) << r.output;
+  const std::string after = read_text(run / "series.csv");
+  EXPECT_EQ(after.rfind(before, 0), 0u); // the first part kept as it was, then more rows
+  EXPECT_GT(after.size(), before.size());
+  const std::string record = read_text(run / "run.toml");
+  EXPECT_NE(record.find("resumed_from_step = 32"), std::string::npos) << record;
+  EXPECT_NE(record.find("resumed_with = [\"time.end_time=0.03\"]"), std::string::npos) << record;
+  EXPECT_NE(read_text(run / "config.resolved.toml").find("end_time = 0.03"), std::string::npos);
+
+  // A third invocation finds both runs at the new end: nothing to do.
+  const auto again = run_cli("sweep " + sweep);
+  ASSERT_EQ(again.code, 0) << again.output;
+  EXPECT_NE(again.output.find("2 completed before"), std::string::npos) << again.output;
 }
 
 TEST(SweepCli, DryRunListsAndValidatesTheRunsAndRunsNothing) {

@@ -68,6 +68,21 @@ threads_per_run = 2
             (std::vector<std::string>{"fluid.eta0=1.0", "flow.shear_rate=2", "run.threads=2"}));
 }
 
+TEST(SweepFile, TheEndTimeIsNotPartOfARunsName) {
+  // Raising a run's end time makes it longer, not another run: same name, same directory.
+  TempDir dir;
+  const SweepFile s = read_sweep_file(write_sweep(dir.path(), R"(base = "base.toml"
+combine = "zip"
+[parameters]
+"fluid.eta0" = [0.5, 1.0]
+"time.end_time" = [10.0, 20.0]
+)"));
+  const auto runs = expand_sweep(s);
+  EXPECT_EQ(names(runs), (std::vector<std::string>{"0000_eta0=0.5", "0001_eta0=1"}));
+  EXPECT_EQ(runs[1].overrides,
+            (std::vector<std::string>{"fluid.eta0=1.0", "time.end_time=20.0", "run.threads=1"}));
+}
+
 TEST(SweepFile, RangesAreLinearOrLogarithmicWithExactEnds) {
   const auto lin = range_values(0.1, 1.0, 4, false);
   EXPECT_EQ(lin.front(), 0.1);
@@ -140,6 +155,7 @@ threads_per_run = 0
 "fluid.dx" = 0.3
 [summary]
 transient = -1
+transient_strain = -20
 )");
   const auto issues = issues_of(path);
   const auto has = [&](const std::string& text) {
@@ -160,7 +176,8 @@ transient = -1
   EXPECT_TRUE(has("sweep.toml:12:13: parameters.time.dt.count: missing required key"));
   EXPECT_TRUE(has("sweep.toml:13:14: parameters.fluid.dx: expected a list of values"));
   EXPECT_TRUE(has("sweep.toml:15:13: summary.transient: must be >= 0 (got -1)"));
-  EXPECT_EQ(issues.size(), 10u) << ::testing::PrintToString(issues);
+  EXPECT_TRUE(has("sweep.toml:16:20: summary.transient_strain: must be >= 0 (got -20)"));
+  EXPECT_EQ(issues.size(), 11u) << ::testing::PrintToString(issues);
 }
 
 TEST(SweepFile, MissingBaseAndSyntaxErrors) {

@@ -17,17 +17,17 @@ namespace {
 using testing_support::TempDir;
 
 /// A completed run of a rotating field of period 2 whose eta/eta0 is 1.5 + 0.25 sin(2 pi t / 2).
-void write_run(const TempDir& dir, bool with_breakup) {
+void write_run(const TempDir& dir, bool with_breakup, double climb = 0.0) {
   std::ofstream(dir.file("run.toml")) << "start = \"2024-05-01T12:00:00Z\"\n"
                                          "end = \"2024-05-01T13:01:05Z\"\nstatus = \"completed\"\n";
   std::ofstream(dir.file("config.resolved.toml"))
-      << "[magnetics]\nfield = \"rotating\"\nomega = " << std::setprecision(17) << std::numbers::pi
-      << "\n";
+      << "[flow]\nshear_rate = 0.5\n[magnetics]\nfield = \"rotating\"\nomega = "
+      << std::setprecision(17) << std::numbers::pi << "\n";
   std::ofstream series(dir.file("series.csv"));
   series << "step,time[T],eta_over_eta0\n";
   for (int k = 0; k <= 200; ++k) // 20 samples a period, 10 periods
-    series << k << ',' << 0.1 * k << ',' << 1.5 + 0.25 * std::sin(std::numbers::pi * 0.1 * k)
-           << '\n';
+    series << k << ',' << 0.1 * k << ','
+           << 1.5 + climb * 0.1 * k + 0.25 * std::sin(std::numbers::pi * 0.1 * k) << '\n';
   std::ofstream events(dir.file("breakups.csv"));
   events << "step,time[T],chain,event,after_bead,gap[L],x[L],y[L],z[L]\n"
             "50,5,0,-1,2,0.1,1,1,1\n";
@@ -38,7 +38,7 @@ void write_run(const TempDir& dir, bool with_breakup) {
 TEST(SweepSummary, AveragesOverWholeFieldPeriodsOfTheRunsField) {
   TempDir dir;
   write_run(dir, true);
-  const SweepRow row = summarise_run(dir.path().string(), std::nullopt);
+  const SweepRow row = summarise_run(dir.path().string(), {});
   EXPECT_EQ(row.status, "completed");
   EXPECT_NEAR(row.period, 2.0, 1e-6);
   ASSERT_TRUE(row.average) << row.note;
@@ -53,14 +53,40 @@ TEST(SweepSummary, AveragesOverWholeFieldPeriodsOfTheRunsField) {
 TEST(SweepSummary, JoiningIsNotABreakupAndUnfinishedRunsHaveNoAverage) {
   TempDir dir;
   write_run(dir, false);
-  EXPECT_FALSE(summarise_run(dir.path().string(), 4.0).broken);
-  EXPECT_EQ(summarise_run(dir.path().string(), 4.0).average->blocks, 8);
+  EXPECT_FALSE(
+      summarise_run(dir.path().string(), {.transient = 4.0, .transient_strain = {}}).broken);
+  EXPECT_EQ(summarise_run(dir.path().string(), {.transient = 4.0, .transient_strain = {}})
+                .average->blocks,
+            8);
   std::ofstream(dir.file("run.toml")) << "status = \"interrupted\"\n";
-  const SweepRow row = summarise_run(dir.path().string(), std::nullopt);
+  const SweepRow row = summarise_run(dir.path().string(), {});
   EXPECT_EQ(row.status, "interrupted");
   EXPECT_FALSE(row.average);
   EXPECT_FALSE(row.wall_seconds);
-  EXPECT_EQ(summarise_run(dir.file("absent"), std::nullopt).status, "pending");
+  EXPECT_EQ(summarise_run(dir.file("absent"), {}).status, "pending");
+}
+
+TEST(SweepSummary, ATransientStrainDiscardsMoreAndThePeriodMeansShowTheClimb) {
+  TempDir dir;
+  write_run(dir, false, 0.01); // eta climbs by 0.02 a period of 2 T
+  const SweepRow plain = summarise_run(dir.path().string(), {});
+  EXPECT_NEAR(plain.shear_rate, 0.5, 1e-12);
+  ASSERT_TRUE(plain.average) << plain.note;
+  EXPECT_EQ(plain.average->blocks, 9);
+  // A strain of 3 at gamma_dot = 0.5 is 6 T, three periods: 7 periods are left.
+  const SweepRow strained =
+      summarise_run(dir.path().string(), {.transient = {}, .transient_strain = 3.0});
+  ASSERT_TRUE(strained.average) << strained.note;
+  EXPECT_NEAR(strained.average->transient, 6.0, 1e-12);
+  EXPECT_EQ(strained.average->blocks, 7);
+  EXPECT_GT(strained.average->mean, plain.average->mean + 0.019); // later, higher data only
+  // A strain shorter than the given transient leaves it as it is.
+  EXPECT_EQ(summarise_run(dir.path().string(), {.transient = 8.0, .transient_strain = 1.0})
+                .average->blocks,
+            6);
+  ASSERT_EQ(strained.period_means.size(), 10u); // every whole period, the transient included
+  for (std::size_t k = 1; k < 10; ++k)
+    EXPECT_NEAR(strained.period_means[k] - strained.period_means[k - 1], 0.02, 1e-9) << k;
 }
 
 } // namespace
