@@ -92,7 +92,7 @@ JobResult run_job(const JobOptions& o) {
   const int threads = params.threads > 0 ? params.threads : omp_get_max_threads();
   const std::string config_text = to_toml(params);
   if (o.log)
-    *o.log << describe(params, q, threads);
+    *o.log << describe(params, q, threads, checkpoint ? checkpoint->state.step : 0);
 
   Simulation sim(params);
   JobResult result;

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <functional>
 
 #include <map>
@@ -87,7 +88,8 @@ void describe_beads(
 
 } // namespace
 
-std::string describe(const SimulationParams& p, const DerivedQuantities& q, int threads) {
+std::string describe(const SimulationParams& p, const DerivedQuantities& q, int threads,
+                     std::int64_t from_step) {
   const bool walls = p.box.kind == BoxParams::Kind::Walls;
   const auto total = q.fluid_particles + q.boundary_particles;
   std::string s;
@@ -153,10 +155,12 @@ std::string describe(const SimulationParams& p, const DerivedQuantities& q, int 
   const double particle_steps = static_cast<double>(total) * static_cast<double>(q.steps);
   line("particle-steps", num(particle_steps));
   line("threads", fmt::format("{}", threads));
-  line("estimated run time",
-       fmt::format("{} (at {:.3g} particle-steps/s per thread)",
-                   format_duration(particle_steps / (kNominalRatePerThread * threads)),
-                   kNominalRatePerThread));
+  const double left = static_cast<double>(total) *
+                      static_cast<double>(std::max<std::int64_t>(0, q.steps - from_step));
+  line(from_step > 0 ? "estimated run time left" : "estimated run time",
+       fmt::format("{} (at {:.3g} particle-steps/s per thread{})",
+                   format_duration(left / (kNominalRatePerThread * threads)), kNominalRatePerThread,
+                   from_step > 0 ? fmt::format(", from step {}", from_step) : ""));
   return s;
 }
 

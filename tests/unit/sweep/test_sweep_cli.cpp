@@ -142,6 +142,9 @@ TEST(SweepCli, ALaterEndTimeExtendsCompletedRunsFromTheirCheckpoints) {
   EXPECT_NE(record.find("resumed_from_step = 32"), std::string::npos) << record;
   EXPECT_NE(record.find("resumed_with = [\"time.end_time=0.03\"]"), std::string::npos) << record;
   EXPECT_NE(read_text(run / "config.resolved.toml").find("end_time = 0.03"), std::string::npos);
+  EXPECT_NE(
+      read_text(dir.path() / "out" / "logs" / "0000_eta0=0.5.log").find("estimated run time left"),
+      std::string::npos); // of the 16 steps from 32 to 48
 
   // A third invocation finds both runs at the new end: nothing to do.
   const auto again = run_cli("sweep " + sweep);
