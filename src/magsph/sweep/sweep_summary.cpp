@@ -65,9 +65,12 @@ SweepRow summarise_run(const std::string& dir, const SummaryOptions& options) {
     row.shear_rate = p.flow.shear_rate;
     const ViscositySeries s = read_viscosity_series((d / "series.csv").string());
     std::optional<double> transient = options.transient;
-    if (options.transient_strain && row.shear_rate != 0.0)
-      transient = std::max(transient.value_or(row.period > 0.0 ? row.period : 0.0),
+    if (options.transient_strain && row.shear_rate != 0.0 && !s.t.empty()) {
+      const double default_transient =
+          row.period > 0.0 ? row.period : 0.25 * (s.t.back() - s.t.front());
+      transient = std::max(transient.value_or(default_transient),
                            *options.transient_strain / std::abs(row.shear_rate));
+    }
     row.average = average_viscosity(s.t, s.eta, {.period = row.period, .transient = transient});
     if (row.period > 0.0) {
       const ViscosityAverage all =
