@@ -21,7 +21,7 @@ import tomllib
 import h5py
 import numpy as np
 
-SLIDING_LATTICE_MOMENT = 0.9269  # lattice_shear_moment(1, sliding) in src/magsph/setup/derived.cpp
+SLIDING_LATTICE_MOMENT = 0.926914  # lattice_shear_moment(1, sliding) in src/magsph/setup/derived.cpp
 
 
 def quintic(q):

@@ -132,5 +132,43 @@ def checks(tmp):
           f"solvent_moment: eta_solvent/eta0 = 0.8822 / 0.9269 = {0.8822 / 0.9269:.4f}")
 
 
+    # stress_planes.py on a lattice between no walls, sheared at SHEAR: with the pressure
+    # uniform, the pressure part vanishes by symmetry and the viscous part is the lattice's
+    # shear moment at rest over the sliding lattice's, 0.882186 / 0.926914 = 0.9517 (d = 1 per
+    # site). The same lattice deformed affinely (x += eps z) carries a pressure shear stress,
+    # odd in eps: the SPH structure stress.
+    def snapshot(name, eps, v_shear, p_value):
+        d = os.path.join(tmp, name)
+        os.makedirs(os.path.join(d, "snapshots"))
+        with open(os.path.join(d, "config.resolved.toml"), "w") as f:
+            f.write(f"[fluid]\ndx = {dx}\neta0 = {ETA0}\nrho0 = 1.0\n")
+        nz = 16
+        sites = np.array([((i + 0.5) * dx, (j + 0.5) * dx, (k + 0.5) * dx)
+                          for k in range(nz) for j in range(n) for i in range(n)])
+        sites[:, 0] += eps * (sites[:, 2] - nz * dx / 2)
+        vel = np.zeros_like(sites)
+        vel[:, 0] = v_shear * (sites[:, 2] - nz * dx / 2)
+        path = os.path.join(d, "snapshots", "snap_0000000000.h5")
+        with h5py.File(path, "w") as f:
+            f["particles/x"], f["particles/v"] = sites, vel
+            f["particles/p"] = np.full(len(sites), p_value)
+            f["particles/rho"] = np.full(len(sites), 1.0)
+            f["particles/kind"] = np.zeros(len(sites), np.int8)
+            for k, val in (("dx", dx), ("lx", n * dx), ("ly", n * dx), ("lz", nz * dx),
+                           ("shear_rate", SHEAR), ("time", 0.0)):
+                f.attrs[k] = val
+        return path
+
+    out = run("stress_planes.py", snapshot("lattice", 0.0, SHEAR, 0.04), "--planes", "5")
+    check("5 planes: pressure 0.0000 viscous 0.9517" in out or
+          "5 planes: pressure -0.0000 viscous 0.9517" in out,
+          f"stress_planes: a sheared lattice carries 0.9517 eta0 gamma_dot, all viscous: {out.strip()}")
+    plus = run("stress_planes.py", snapshot("plus", 0.05, 0.0, 0.04), "--planes", "5")
+    minus = run("stress_planes.py", snapshot("minus", -0.05, 0.0, 0.04), "--planes", "5")
+    sp = float(plus.split("pressure ")[1].split()[0])
+    sm = float(minus.split("pressure ")[1].split()[0])
+    check(abs(sp) >= 1e-3 and abs(sp + sm) < 1e-3 * abs(sp) and "viscous 0.0000" in plus,
+          f"stress_planes: a deformed lattice's pressure stress is odd in the strain ({sp}, {sm})")
+
 if __name__ == "__main__":
     main()
