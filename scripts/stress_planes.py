@@ -9,7 +9,7 @@ each plane (i below, j above) and splits them into
   pressure:  -(P_i/d_i^2 + P_j/d_j^2) W'(r) x_ij / r  (zero in a continuum, where pressure
              carries no shear stress, and zero on a lattice; not zero once the particles are
              disordered and their arrangement made anisotropic by the shear: an SPH structure
-             stress, carried mostly by the mean pressure and partly by its fluctuations),
+             stress, docs/MODEL.md),
   viscous:   (D + 2) eta0 f (1/d_i^2 + 1/d_j^2) (x_ij . v_ij) W'(r) x_ij / r^3,
 
 with f the lattice viscosity correction (1/0.926914 when it is on). Both are printed in units
