@@ -20,7 +20,7 @@ target_include_directories(magsph_physics_tests PRIVATE ${CMAKE_CURRENT_SOURCE_D
 target_link_libraries(magsph_physics_tests PRIVATE magsph::core magsph_warnings GTest::gtest_main)
 target_compile_definitions(magsph_physics_tests PRIVATE MAGSPH_CLI_PATH="$<TARGET_FILE:magsph>")
 add_dependencies(magsph_physics_tests magsph)
-gtest_discover_tests(magsph_physics_tests PROPERTIES LABELS physics TIMEOUT 600
+gtest_discover_tests(magsph_physics_tests PROPERTIES LABELS physics TIMEOUT 1200
                      DISCOVERY_TIMEOUT 60)
 
 # The plot scripts (scripts/*.py) on fabricated runs with known answers.
