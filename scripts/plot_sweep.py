@@ -72,6 +72,19 @@ def from_config(run_dir, key):
     return value
 
 
+def config_group(run_dir, key):
+    """--by of one run whose summary has no such column (the key was not swept): its value in
+    the run's config.resolved.toml, as text; None without the file or the key."""
+    if key == "none" or not os.path.exists(os.path.join(run_dir, "config.resolved.toml")):
+        return None
+    value = read_config(run_dir)
+    for part in key.split("."):
+        if not isinstance(value, dict) or part not in value:
+            return None
+        value = value[part]
+    return str(value)
+
+
 def rows_of(s, args):
     """(x, group, eta, error, broken, name) of every row with an average, x from the summary
     column or the run's config."""
@@ -83,7 +96,7 @@ def rows_of(s, args):
         x = number(s[args.x][k]) if args.x in s else from_config(os.path.join(args.sweep_dir, name), args.x)
         if math.isnan(x):
             fail(f"summary.csv: {args.x} of {name} is not a number")
-        group = s[args.by][k] if args.by in s else None
+        group = s[args.by][k] if args.by in s else config_group(os.path.join(args.sweep_dir, name), args.by)
         out.append((x, group, eta, number(s["eta_over_eta0_error"][k]),
                     int(number(s["broken"][k]) == 1), name))
     if not out:
