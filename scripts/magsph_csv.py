@@ -62,11 +62,17 @@ def read_config(run_dir):
             fail(f"{path}: {e}")
 
 
-def config_value(config, key, run_dir=""):
-    """The value of a dotted key ("flow.shear_rate") of a resolved config; stops if absent."""
+_REQUIRED = object()
+
+
+def config_value(config, key, run_dir="", default=_REQUIRED):
+    """The value of a dotted key ("flow.shear_rate") of a resolved config; when absent, the
+    default if one is given, else stops."""
     value = config
     for part in key.split("."):
         if not isinstance(value, dict) or part not in value:
+            if default is not _REQUIRED:
+                return default
             fail(f"no {key} in {os.path.join(run_dir, 'config.resolved.toml')}")
         value = value[part]
     return value

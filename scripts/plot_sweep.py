@@ -77,12 +77,8 @@ def config_group(run_dir, key):
     the run's config.resolved.toml, as text; None without the file or the key."""
     if key == "none" or not os.path.exists(os.path.join(run_dir, "config.resolved.toml")):
         return None
-    value = read_config(run_dir)
-    for part in key.split("."):
-        if not isinstance(value, dict) or part not in value:
-            return None
-        value = value[part]
-    return str(value)
+    value = config_value(read_config(run_dir), key, run_dir, default=None)
+    return None if value is None else str(value)
 
 
 def rows_of(s, args):
