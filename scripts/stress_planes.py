@@ -23,21 +23,21 @@ velocity, density, pressure and kind (the defaults) in RUN/snapshots/, and RUN/c
 import argparse
 import os
 import sys
-import tomllib
 
 import h5py
 import numpy as np
 
+from magsph_csv import read_config
 from solvent_moment import SLIDING_LATTICE_MOMENT, quintic
 
 
 def run_config(snapshot):
     """The resolved configuration of the run a snapshot belongs to."""
-    path = os.path.join(os.path.dirname(os.path.abspath(snapshot)), "..", "config.resolved.toml")
+    run_dir = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(snapshot)), ".."))
+    path = os.path.join(run_dir, "config.resolved.toml")
     if not os.path.exists(path):
-        sys.exit(f"{snapshot}: no {os.path.normpath(path)} (a snapshot must sit in RUN/snapshots/)")
-    with open(path, "rb") as f:
-        return tomllib.load(f)
+        sys.exit(f"{snapshot}: no {path} (a snapshot must sit in RUN/snapshots/)")
+    return read_config(run_dir)
 
 
 def plane_stresses(path, planes=16, chunk=256):
