@@ -15,7 +15,9 @@ each plane (i below, j above) and splits them into
 with f the lattice viscosity correction (1/0.926914 when it is on). Both are printed in units
 of eta0 gamma_dot, so that their sum is comparable with eta/eta0 at the same instant. Planes
 with a boundary particle (wall or bead) within the cut-off are skipped: their pairs follow the
-Morris no-slip rule, which this script does not repeat. Needs snapshots with the fields
+Morris no-slip rule, which this script does not repeat. Runs write the same split, averaged
+over the planes, at every sample (stress_planes.csv, docs/OUTPUT.md); this script gives it
+plane by plane, from snapshots. Needs snapshots with the fields
 velocity, density, pressure and kind (the defaults) in RUN/snapshots/, and RUN/config.resolved.toml.
 
   /usr/bin/python3 scripts/stress_planes.py RUN/snapshots/snap_*.h5 [--planes N]

@@ -68,7 +68,7 @@ TEST(KillResume, SigkillDuringARunLosesNothingWritten) {
   waitpid(pid, &status, 0);
   ASSERT_TRUE(WIFSIGNALED(status)) << "the run ended before it could be killed";
   ASSERT_EQ(run_cli("run --resume " + (root / "killed").string()), 0);
-  for (const char* f : {"series.csv", "profile.csv"})
+  for (const char* f : {"series.csv", "profile.csv", "stress_planes.csv"})
     EXPECT_EQ(read_text(root / "full" / f), read_text(root / "killed" / f)) << f;
 }
 

@@ -58,7 +58,8 @@ protected:
     return o;
   }
   void expect_same_outputs(const std::string& a, const std::string& b) const {
-    for (const char* f : {"series.csv", "profile.csv", "beads.csv", "particles.xdmf"}) {
+    for (const char* f :
+         {"series.csv", "profile.csv", "beads.csv", "stress_planes.csv", "particles.xdmf"}) {
       const std::string ta = read_text(root_ / a / f), tb = read_text(root_ / b / f);
       EXPECT_FALSE(ta.empty()) << f;
       EXPECT_EQ(ta, tb) << f << " differs";
@@ -97,6 +98,27 @@ TEST_P(Restart, StoppedAndResumedEqualsUninterrupted) {
     ASSERT_EQ(a.state.v[i].z, b.state.v[i].z);
   }
   EXPECT_EQ(a.state.bodies.back().angular_velocity.y, b.state.bodies.back().angular_velocity.y);
+}
+
+TEST_P(Restart, AResumedRunWithoutAStressFileStartsOneAtTheResumeStep) {
+  // A run directory written before stress_planes.csv existed: the resumed run starts the file
+  // and its rows are those of an uninterrupted run from there on.
+  const JobResult full = run_job(job("full"));
+  JobOptions first = job("split");
+  first.stop_at_step = 23;
+  ASSERT_TRUE(run_job(first).interrupted);
+  fs::remove(root_ / "split" / "stress_planes.csv");
+  JobOptions second = job("split");
+  second.resume = true;
+  ASSERT_FALSE(run_job(second).interrupted);
+  const std::string whole = read_text(root_ / "full" / "stress_planes.csv");
+  const std::string tail = read_text(root_ / "split" / "stress_planes.csv");
+  const std::size_t header = tail.find('\n') + 1;
+  ASSERT_GT(tail.size(), header);
+  EXPECT_EQ(tail.substr(0, header), whole.substr(0, header));
+  EXPECT_EQ(tail.rfind("\n24,", header), header - 1) << tail; // first row after step 23
+  EXPECT_NE(whole.find(tail.substr(header)), std::string::npos)
+      << "rows differ from the full run's";
 }
 
 TEST_P(Restart, CorruptNewestCheckpointFallsBackToThePrevious) {

@@ -177,8 +177,11 @@ struct NeighbourParams {
 
 /// Diagnostics and output schedule.
 struct OutputParams {
-  std::int64_t every = 100;              ///< steps between samples of the time series
-  int profile_bins = 20;                 ///< bins of the v_x(z) velocity profile across the gap
+  std::int64_t every = 100; ///< steps between samples of the time series
+  int profile_bins = 20;    ///< bins of the v_x(z) velocity profile across the gap
+  /// Planes of constant z across which stress_planes.csv splits the fluid's shear stress into
+  /// its pressure and viscous parts (walls with shear only; 0: the file is not written).
+  int stress_planes = 16;
   double progress_seconds = 5.0;         ///< wall seconds between progress lines on stderr
   std::int64_t checkpoint_every = 10000; ///< steps between checkpoints (0: only at the end)
   std::int64_t snapshot_every = 0;       ///< steps between HDF5 snapshots (0: none)

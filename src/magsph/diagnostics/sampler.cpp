@@ -2,8 +2,11 @@
 
 #include <fmt/format.h>
 
+#include <filesystem>
+
 #include "magsph/diagnostics/chain_sampler.hpp"
 #include "magsph/diagnostics/fluid_measures.hpp"
+#include "magsph/diagnostics/stress_planes.hpp"
 
 namespace magsph {
 namespace {
@@ -64,6 +67,24 @@ void ProfileSampler::sample(const Simulation& sim) {
   csv_.write(row);
 }
 
+StressPlanesSampler::StressPlanesSampler(const Simulation&, const std::string& path, int planes,
+                                         std::optional<std::int64_t> resume_step)
+    : planes_(planes),
+      csv_(open_series(path,
+                       {{"step", ""},
+                        {"time", "T"},
+                        {"planes", ""},
+                        {"pressure_part", ""},
+                        {"viscous_part", ""},
+                        {"total", ""}},
+                       std::filesystem::exists(path) ? resume_step : std::nullopt)) {}
+
+void StressPlanesSampler::sample(const Simulation& sim) {
+  const PlaneStress s = plane_stress(sim, planes_);
+  csv_.write({static_cast<double>(sim.step_index()), sim.time(), static_cast<double>(s.planes),
+              s.pressure, s.viscous, s.pressure + s.viscous});
+}
+
 BeadSampler::BeadSampler(const Simulation&, const std::string& path,
                          std::optional<std::int64_t> resume_step)
     : csv_(open_series(path,
@@ -106,6 +127,11 @@ std::vector<std::unique_ptr<Sampler>> default_samplers(const Simulation& sim,
   out.push_back(std::make_unique<FluidSeriesSampler>(sim, dir + "/series.csv", resume_step));
   out.push_back(std::make_unique<ProfileSampler>(sim, dir + "/profile.csv",
                                                  sim.params().output.profile_bins, resume_step));
+  const SimulationParams& p = sim.params();
+  if (p.box.kind == BoxParams::Kind::Walls && p.flow.shear_rate != 0.0 &&
+      p.output.stress_planes > 0)
+    out.push_back(std::make_unique<StressPlanesSampler>(sim, dir + "/stress_planes.csv",
+                                                        p.output.stress_planes, resume_step));
   if (!sim.params().beads.beads.empty())
     out.push_back(std::make_unique<BeadSampler>(sim, dir + "/beads.csv", resume_step));
   for (const BeadSpec& b : sim.params().beads.beads)

@@ -46,6 +46,21 @@ private:
   CsvSeries csv_;
 };
 
+/// stress_planes.csv (walls with shear): step, time, the planes used, and the fluid's shear
+/// stress across planes of constant z split into its pressure and viscous parts and their sum,
+/// in units of eta0 gamma_dot (diagnostics/stress_planes.hpp). A resumed run that has no such
+/// file (written by an older version) starts one at the resume step.
+class StressPlanesSampler final : public Sampler {
+public:
+  StressPlanesSampler(const Simulation& sim, const std::string& path, int planes,
+                      std::optional<std::int64_t> resume_step = std::nullopt);
+  void sample(const Simulation& sim) override;
+
+private:
+  int planes_;
+  CsvSeries csv_;
+};
+
 /// beads.csv: one row per bead body (a bead, or a rigid group of beads) per sample: step,
 /// time, body, centre of mass, velocity, angular velocity, force and torque from the fluid
 /// (eq. 3; torque about the centre of mass).

@@ -66,6 +66,8 @@ public:
   /// Rigid bodies: the walls, then the beads and rigid groups.
   const RigidBodies& bodies() const noexcept { return bodies_; }
   const VerletList& neighbours() const noexcept { return list_; }
+  /// The SPH fluid's pair passes (kernel, equation of state, eq. (1)'s coefficients).
+  const SphFluid& fluid() const noexcept { return fluid_; }
   /// Close-range bead interactions and the magnetic field.
   const BeadInteractions& interactions() const noexcept { return interactions_; }
   double time() const noexcept { return time_; }

@@ -143,6 +143,23 @@ void SphFluid::compute_density(const VerletList& list, ParticleStore& s,
   }
 }
 
+PairForce SphFluid::fluid_pair_force(const ParticleStore& s, std::size_t i,
+                                     std::size_t j) const noexcept {
+  const Vec3 rij = box_.separation(s.x[i], s.x[j]);
+  const double r2 = norm2(rij);
+  const double rc = kernel_.cutoff();
+  if (r2 >= rc * rc || r2 == 0.0)
+    return {};
+  const double inv_r = 1.0 / std::sqrt(r2);
+  const double wp_over_r = kernel_.derivative(r2 * inv_r) * inv_r;
+  double visc = (kDimensions + 2.0) * params_.eta0 * (s.inv_d2[i] + s.inv_d2[j]) *
+                dot(rij, s.v[i] - s.v[j]) * inv_r * inv_r;
+  if (params_.isotropy_weight != 0.0)
+    visc *= 1.0 + params_.isotropy_weight * cubic_harmonic(rij.x, rij.y, rij.z, inv_r * inv_r);
+  const double pressure = -(s.p[i] * s.inv_d2[i] + s.p[j] * s.inv_d2[j]);
+  return {rij * (pressure * wp_over_r), rij * (visc * wp_over_r)};
+}
+
 void SphFluid::compute_forces(const VerletList& list, std::span<const BodyGeometry> surfaces,
                               ParticleStore& s, ThreadScratch& scratch) const {
   const std::size_t n = s.size();

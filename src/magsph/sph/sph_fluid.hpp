@@ -35,6 +35,12 @@ struct SphFluidParams {
   double isotropy_weight = 0.0;
 };
 
+/// The force of eq. (1) on a fluid particle from one fluid neighbour, in its two terms [M L T^-2].
+struct PairForce {
+  Vec3 pressure; ///< -(P_i/d_i^2 + P_j/d_j^2) W'(r_ij) e_ij
+  Vec3 viscous;  ///< (D+2) eta0 (1/d_i^2 + 1/d_j^2) W'(r_ij)/r_ij (e_ij.v_ij) e_ij, weighted
+};
+
 class SphFluid {
 public:
   SphFluid(const Box& box, const QuinticKernel& kernel, const EquationOfState& eos,
@@ -48,6 +54,12 @@ public:
   /// reaction forces, from which body forces are gathered). Overwrites s.a.
   void compute_forces(const VerletList& list, std::span<const BodyGeometry> surfaces,
                       ParticleStore& s, ThreadScratch& scratch) const;
+
+  /// The force on fluid particle i from fluid particle j, split into eq. (1)'s pressure and
+  /// viscous terms, from the pressures and densities of the last density pass: the scalar
+  /// form of what compute_forces adds for a fluid-fluid pair (zero beyond the cut-off), for
+  /// diagnostics that need the two terms apart (diagnostics/stress_planes.hpp).
+  PairForce fluid_pair_force(const ParticleStore& s, std::size_t i, std::size_t j) const noexcept;
 
   const QuinticKernel& kernel() const noexcept { return kernel_; }
   const EquationOfState& eos() const noexcept { return eos_; }

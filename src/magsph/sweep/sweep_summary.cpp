@@ -46,6 +46,24 @@ bool has_breakup(const fs::path& breakups) {
   return false;
 }
 
+/// The mean of stress_planes.csv's pressure_part over the samples with t in (start, end] where
+/// it is a number (planes blocked by a bead give NaN).
+std::optional<double> mean_pressure_part(const fs::path& file, double start, double end) {
+  if (!fs::exists(file))
+    return std::nullopt;
+  const CsvTable table = read_csv_table(file.string());
+  const auto time = table.find("time"), part = table.find("pressure_part");
+  if (!time || !part)
+    throw IoError(fmt::format("{}: no column time[T] or pressure_part", file.string()));
+  const std::vector<double> t = table.column(*time), y = table.column(*part);
+  double sum = 0.0;
+  std::size_t count = 0;
+  for (std::size_t k = 0; k < t.size(); ++k)
+    if (t[k] > start && t[k] <= end && std::isfinite(y[k]))
+      sum += y[k], ++count;
+  return count ? std::optional<double>(sum / static_cast<double>(count)) : std::nullopt;
+}
+
 } // namespace
 
 SweepRow summarise_run(const std::string& dir, const SummaryOptions& options) {
@@ -72,6 +90,8 @@ SweepRow summarise_run(const std::string& dir, const SummaryOptions& options) {
                            *options.transient_strain / std::abs(row.shear_rate));
     }
     row.average = average_viscosity(s.t, s.eta, {.period = row.period, .transient = transient});
+    row.pressure_part = mean_pressure_part(d / "stress_planes.csv", row.average->window_start,
+                                           row.average->window_end);
     if (row.period > 0.0) {
       const ViscosityAverage all =
           average_viscosity(s.t, s.eta, {.period = row.period, .transient = 0.0});
@@ -90,7 +110,7 @@ std::string summary_csv(const SweepPlan& plan, const std::vector<SweepRow>& rows
     out += "," + field(p.key);
   out += ",eta_over_eta0_mean,eta_over_eta0_error,eta_over_eta0_min,eta_over_eta0_max,n_blocks,"
          "averaged_over,field_period[T],broken,wall_seconds,status,transient[T],transient_strain,"
-         "period_means\n";
+         "period_means,pressure_part_mean\n";
   for (std::size_t k = 0; k < plan.runs.size(); ++k) {
     const SweepRun& run = plan.runs[k].run;
     const SweepRow& row = rows.at(k);
@@ -114,7 +134,8 @@ std::string summary_csv(const SweepPlan& plan, const std::vector<SweepRow>& rows
     std::string means;
     for (const double m : row.period_means)
       means += (means.empty() ? "" : ";") + fmt::format("{:.6g}", m);
-    out += "," + means + "\n";
+    out += "," + means;
+    out += "," + (row.pressure_part ? number(*row.pressure_part) : std::string()) + "\n";
   }
   return out;
 }

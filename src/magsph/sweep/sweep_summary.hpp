@@ -22,6 +22,10 @@ struct SweepRow {
   /// eta/eta0 over each whole field period counted back from the last sample, from the
   /// first sample on (transient included), earliest first: how the run settled
   std::vector<double> period_means;
+  /// The mean pressure part of the fluid's shear stress (stress_planes.csv, units eta0
+  /// gamma_dot) over the samples of the averaging window where it is defined; none without
+  /// the file or such samples
+  std::optional<double> pressure_part;
   bool broken = false;                ///< breakups.csv has a row with event = +1
   std::optional<double> wall_seconds; ///< from run.toml
   std::string note;                   ///< why there is no average, if there is none

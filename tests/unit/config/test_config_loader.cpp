@@ -53,6 +53,7 @@ void expect_same(const SimulationParams& a, const SimulationParams& b) {
   EXPECT_EQ(a.neighbour.skin_over_dx, b.neighbour.skin_over_dx);
   EXPECT_EQ(a.output.every, b.output.every);
   EXPECT_EQ(a.output.profile_bins, b.output.profile_bins);
+  EXPECT_EQ(a.output.stress_planes, b.output.stress_planes);
   EXPECT_EQ(a.output.progress_seconds, b.output.progress_seconds);
   EXPECT_EQ(a.threads, b.threads);
 }
@@ -91,6 +92,7 @@ TEST(ConfigLoader, FullConfigRoundTripsThroughToToml) {
   p.neighbour.skin_over_dx = 0.0;
   p.output.every = 50;
   p.output.profile_bins = 32;
+  p.output.stress_planes = 0;
   p.output.progress_seconds = 2.5;
   p.threads = 4;
 
@@ -176,6 +178,7 @@ TEST(ConfigLoader, OutOfRangeValuesReportTheValueReceived) {
       {"[output]\nevery = 0", "output.every: must be >= 1 (got 0)"},
       {"[output]\nprofile_bins = 100001", "output.profile_bins: must be in [1, 100000] (got "
                                           "100001)"},
+      {"[output]\nstress_planes = -1", "output.stress_planes: must be in [0, 1000] (got -1)"},
       {"[output]\nprogress_seconds = 0", "output.progress_seconds: must be > 0 (got 0)"},
       {"[run]\nthreads = -1", "run.threads: must be >= 0 (got -1)"},
   };

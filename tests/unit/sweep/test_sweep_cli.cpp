@@ -2,6 +2,8 @@
 // that skips both, an interrupted run that is resumed, --dry-run, and bad input (exit code 2).
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <filesystem>
 #include <sstream>
 #include <string>
@@ -67,7 +69,7 @@ TEST(SweepCli, RunsEveryRunWritesTheSummaryAndSkipsFinishedRuns) {
                          "index", "name", "fluid.eta0", "eta_over_eta0_mean", "eta_over_eta0_error",
                          "eta_over_eta0_min", "eta_over_eta0_max", "n_blocks", "averaged_over",
                          "field_period[T]", "broken", "wall_seconds", "status", "transient[T]",
-                         "transient_strain", "period_means"}));
+                         "transient_strain", "period_means", "pressure_part_mean"}));
   for (std::size_t r = 1; r < rows.size(); ++r) {
     ASSERT_EQ(rows[r].size(), rows[0].size()) << summary;
     EXPECT_EQ(rows[r][0], std::to_string(r - 1));
@@ -78,6 +80,8 @@ TEST(SweepCli, RunsEveryRunWritesTheSummaryAndSkipsFinishedRuns) {
     EXPECT_EQ(rows[r][12], "completed");
     EXPECT_GT(std::stod(rows[r][13]), 0.0); // a quarter of the run, without a field
     EXPECT_EQ(rows[r][15], "");             // no field, no period means
+    // The lattice in undisturbed shear: the pressure carries next to no shear stress.
+    EXPECT_LT(std::abs(std::stod(rows[r][16])), 1e-3) << summary;
     const double mean = std::stod(rows[r][3]), lo = std::stod(rows[r][5]),
                  hi = std::stod(rows[r][6]);
     EXPECT_LE(lo, mean);

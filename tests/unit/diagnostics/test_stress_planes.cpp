@@ -1,0 +1,127 @@
+// The split of the fluid's shear stress across planes (diagnostics/stress_planes.hpp): the
+// pair forces it sums are those of the force pass; a sheared lattice carries the lattice
+// moment of the viscous term and no pressure stress; over a steady Couette flow of a
+// disordered fluid the two parts add up to the viscosity read from the walls.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "magsph/core/error.hpp"
+#include "magsph/diagnostics/fluid_measures.hpp"
+#include "magsph/diagnostics/stress_planes.hpp"
+#include "magsph/setup/derived.hpp"
+
+namespace magsph {
+namespace {
+
+SimulationParams couette(double jitter) {
+  SimulationParams p;
+  p.box.kind = BoxParams::Kind::Walls;
+  p.box.lx = p.box.ly = 2.5;
+  p.box.lz = 6.0;
+  p.fluid.dx = 0.25;
+  p.fluid.eta0 = 0.5;
+  p.flow.shear_rate = 0.05;
+  p.flow.initial = FlowParams::Initial::Shear;
+  p.flow.jitter = jitter;
+  p.threads = 1;
+  return p;
+}
+
+TEST(PairForce, TheSplitTermsAddUpToTheForcePass) {
+  // A disordered periodic fluid with random velocities, with and without the isotropy weight:
+  // the sum over every other particle of fluid_pair_force is m a_i from compute_forces.
+  for (const bool isotropic : {false, true}) {
+    SimulationParams p;
+    p.box.kind = BoxParams::Kind::Periodic;
+    p.box.lx = p.box.ly = p.box.lz = 2.0;
+    p.fluid.dx = 0.25;
+    p.fluid.isotropic_viscosity = isotropic;
+    p.flow.jitter = 0.2;
+    p.threads = 1;
+    InitialState s = build_lattice(p, derive(p));
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> u(-0.1, 0.1);
+    for (Vec3& v : s.particles.v)
+      v = {u(rng), u(rng), u(rng)};
+    const Simulation sim(p, std::move(s));
+    const ParticleStore& st = sim.particles();
+    double largest = 0.0, worst = 0.0;
+    for (std::size_t i = 0; i < st.size(); ++i) {
+      Vec3 pressure{}, viscous{};
+      for (std::size_t j = 0; j < st.size(); ++j)
+        if (j != i) {
+          const PairForce f = sim.fluid().fluid_pair_force(st, i, j);
+          pressure += f.pressure, viscous += f.viscous;
+        }
+      const Vec3 force = st.a[i] * sim.derived().mass;
+      largest = std::max(largest, std::sqrt(norm2(force)));
+      worst = std::max(worst, std::sqrt(norm2(pressure + viscous - force)));
+    }
+    ASSERT_GT(largest, 0.0);
+    EXPECT_LT(worst, 1e-12 * largest) << "isotropic " << isotropic;
+  }
+}
+
+TEST(PlaneStress, AShearedLatticeCarriesTheLatticeMomentAndNoPressureStress) {
+  // The undisturbed shear on the initial lattice: the viscous term gives the moment of the
+  // lattice at rest over that of the sliding lattice, which the coefficient is scaled by
+  // (docs/MODEL.md, "Lattice viscosity"): 0.882186 / 0.926914 = 0.9517. By the lattice's
+  // mirror symmetry in x the pressure term adds nothing.
+  const Simulation sim(couette(0.0));
+  const PlaneStress s = plane_stress(sim, 8);
+  EXPECT_EQ(s.planes, 8);
+  const double expected = lattice_shear_moment(1.0, false) / lattice_shear_moment(1.0, true);
+  EXPECT_NEAR(expected, 0.9517, 1e-4);
+  EXPECT_NEAR(s.viscous, expected, 1e-9);
+  EXPECT_NEAR(s.pressure, 0.0, 1e-9);
+}
+
+TEST(PlaneStress, OverASteadyCouetteFlowThePartsAddUpToTheWallViscosity) {
+  // A disordered fluid in steady shear: averaged over time the stress across the planes and
+  // the stress on the walls are one stress (momentum balance); the instantaneous ones differ
+  // by the fluid's momentum change between them, which averages out (measured: 1.0411 against
+  // 1.0420 over these 1000 steps, of which 0.035 in the pressure part).
+  SimulationParams p = couette(0.2);
+  p.box.lx = p.box.ly = 1.5;
+  p.box.lz = 4.0;
+  Simulation sim(p);
+  double wall = 0.0, pressure = 0.0, viscous = 0.0;
+  const int samples = 100;
+  sim.advance(300);
+  for (int k = 0; k < samples; ++k) {
+    sim.advance(10);
+    const PlaneStress s = plane_stress(sim, 8);
+    wall += wall_shear(sim).eta_over_eta0, pressure += s.pressure, viscous += s.viscous;
+  }
+  wall /= samples, pressure /= samples, viscous /= samples;
+  EXPECT_NEAR(pressure + viscous, wall, 0.005 * wall);
+  EXPECT_GT(std::abs(pressure), 1e-3) << "a disordered fluid's pressure term carries some stress";
+}
+
+TEST(PlaneStress, PlanesNearABeadAreLeftOutAndNoneLeftGivesNaN) {
+  SimulationParams p = couette(0.0);
+  BeadSpec b;
+  b.center = {1.25, 1.25, 3.0};
+  b.radius = 0.75;
+  b.motion = Motion::Fixed;
+  p.beads.beads = {b};
+  const Simulation sim(p);
+  EXPECT_TRUE(std::isnan(plane_stress(sim, 1).viscous)); // the one plane at Lz/2 cuts the bead
+  const PlaneStress s = plane_stress(sim, 8);
+  EXPECT_GT(s.planes, 0);
+  EXPECT_LT(s.planes, 8);
+}
+
+TEST(PlaneStress, NeedsWallsAndAShearRate) {
+  SimulationParams p = couette(0.0);
+  p.flow.shear_rate = 0.0;
+  p.flow.initial = FlowParams::Initial::Rest;
+  EXPECT_THROW((void)plane_stress(Simulation(p), 4), SetupError);
+  p.box.kind = BoxParams::Kind::Periodic;
+  EXPECT_THROW((void)plane_stress(Simulation(p), 4), SetupError);
+}
+
+} // namespace
+} // namespace magsph
