@@ -6,8 +6,8 @@ only the last N whole field periods. --mark-orientations marks (black dots, numb
 instants where chain 0 is vertical (theta = pi/2 mod pi) or horizontal (theta = 0 mod pi), as
 in Figs. 5 and 9, and prints them with the nearest snapshot, for plot_profiles.py. With the
 run's stress_planes.csv the viscous and pressure parts of the fluid's shear stress are drawn
-beside eta(t)/eta0 and averaged over the same periods (the pressure part is the SPH structure
-stress, docs/MODEL.md "What the wall force holds").
+beside eta(t)/eta0 and averaged over the same periods when every sample there is defined (the
+pressure part is the SPH structure stress, docs/MODEL.md "What the wall force holds").
 
   /usr/bin/python3 scripts/plot_rheology.py RUN_DIR --periods 1 --mark-orientations \
       --output RUN_DIR/eta_marks.png"""
@@ -147,21 +147,25 @@ def main():
     if os.path.exists(planes_path):
         planes = read_table(planes_path)
         tp, pressure, viscous = columns(planes, planes_path, "time", "pressure_part", "viscous_part")
-        kept = [k for k, ti in enumerate(tp) if math.isfinite(pressure[k])
-                and span[0] <= ti <= span[1] + 1e-9 * scale]
+        kept = [k for k, ti in enumerate(tp) if span[0] <= ti <= span[1] + 1e-9 * scale]
         for part, name, colour in ((viscous, "viscous part", "C2"), (pressure, "pressure part", "C1")):
+            # NaN (every plane near a bead) breaks the line rather than bridging the gap.
             ax.plot([tp[k] / scale for k in kept], [part[k] for k in kept], lw=0.6, color=colour,
                     label=f"fluid stress, {name}")
-        finite = [k for k in range(len(tp)) if math.isfinite(pressure[k])]
-        if period and len(finite) > 1:
-            tf = [tp[k] for k in finite]
+        if period:
             transient = args.transient if args.transient is not None else period
-            parts = [period_average(tf, [part[k] for k in finite], period, transient)
-                     for part in (viscous, pressure)]
+            parts = [period_average(tp, part, period, transient) for part in (viscous, pressure)]
             if parts[0] and parts[1]:
-                print(f"stress parts: viscous {parts[0][0]:.4f} +- {parts[0][1]:.4f}, pressure "
-                      f"{parts[1][0]:.4f} +- {parts[1][1]:.4f} [eta0 gamma_dot] (whole periods "
-                      f"after t = {parts[0][2]:.1f})")
+                start = parts[0][2]
+                blocked = sum(1 for ti, p in zip(tp, pressure) if ti > start and not math.isfinite(p))
+                if blocked:
+                    print(f"stress parts: not averaged: every plane was near a bead at {blocked} "
+                          f"samples of the window, and the rest are those of some chain "
+                          f"orientations only (a taller cell, or scripts/stress_planes.py)")
+                else:
+                    print(f"stress parts: viscous {parts[0][0]:.4f} +- {parts[0][1]:.4f}, pressure "
+                          f"{parts[1][0]:.4f} +- {parts[1][1]:.4f} [eta0 gamma_dot] (whole periods "
+                          f"after t = {start:.1f})")
     if args.mark_orientations:
         mark_orientations(ax, args.run_dir, series, chains, t, eta, span, period, scale)
     ax.set_ylabel(r"$\eta/\eta_0$")

@@ -67,22 +67,28 @@ def checks(tmp):
     check(abs(float(words[0]) - 0.9) < 5e-4 and float(words[2]) < 5e-4,
           f"period average of 0.9 + 0.3 cos 2wt: {out.strip()}")
     check(os.path.exists(os.path.join(tmp, "r.pdf")), "PNG and PDF written")
-    # The stress parts of stress_planes.csv: viscous 0.8 + 0.1 cos 2wt, pressure 0.1 with a
-    # NaN (every plane blocked) now and then, averaged over the same whole periods.
-    with open(os.path.join(one, "stress_planes.csv"), "w") as f:
-        f.write("step,time[T],planes,pressure_part,viscous_part,total\n")
-        period = 2 * math.pi / OMEGA
-        for k in range(1601):
-            t = 4 * period * k / 1600
-            if k % 9 == 4:
-                f.write(f"{k},{t!r},0,nan,nan,nan\n")
-            else:
-                v = 0.8 + 0.1 * math.cos(2 * OMEGA * t)
-                f.write(f"{k},{t!r},16,0.1,{v!r},{v + 0.1!r}\n")
+    # The stress parts of stress_planes.csv: viscous 0.8 + 0.1 cos 2wt, pressure 0.1, averaged
+    # over the same whole periods; a NaN (every plane blocked) in the window stops the average.
+    def write_planes(nan_every):
+        with open(os.path.join(one, "stress_planes.csv"), "w") as f:
+            f.write("step,time[T],planes,pressure_part,viscous_part,total\n")
+            period = 2 * math.pi / OMEGA
+            for k in range(1601):
+                t = 4 * period * k / 1600
+                if nan_every and k % nan_every == 4:
+                    f.write(f"{k},{t!r},0,nan,nan,nan\n")
+                else:
+                    v = 0.8 + 0.1 * math.cos(2 * OMEGA * t)
+                    f.write(f"{k},{t!r},16,0.1,{v!r},{v + 0.1!r}\n")
+    write_planes(0)
     out = run("plot_rheology.py", one, "--output", os.path.join(tmp, "s.png"))
     words = out.split("stress parts: viscous ")[1].split()
     check(abs(float(words[0]) - 0.8) < 1e-3 and abs(float(words[4]) - 0.1) < 1e-4,
-          f"stress parts averaged over whole periods: {out.strip()}")
+          "stress parts averaged over whole periods: " + out.splitlines()[1])
+    write_planes(9)
+    out = run("plot_rheology.py", one, "--output", os.path.join(tmp, "s.png"))
+    check("stress parts: not averaged" in out, "stress parts with blocked samples are not averaged")
+    os.remove(os.path.join(one, "stress_planes.csv"))
     out = run("plot_rheology.py", one, "--mark-orientations", "--output", os.path.join(tmp, "m.png"))
     check("vertical" in out and "horizontal" in out, "orientation marks found")
     run("plot_eta_runs.py", one, one, "--periods", "2", "--output", os.path.join(tmp, "e.png"))

@@ -46,8 +46,9 @@ bool has_breakup(const fs::path& breakups) {
   return false;
 }
 
-/// The mean of stress_planes.csv's pressure_part over the samples with t in (start, end] where
-/// it is a number (planes blocked by a bead give NaN).
+/// The mean of stress_planes.csv's pressure_part over the samples with t in (start, end]; none
+/// when some sample there is NaN (every plane near a bead): the defined ones would be those of
+/// some chain orientations only, a biased mean.
 std::optional<double> mean_pressure_part(const fs::path& file, double start, double end) {
   if (!fs::exists(file))
     return std::nullopt;
@@ -59,8 +60,11 @@ std::optional<double> mean_pressure_part(const fs::path& file, double start, dou
   double sum = 0.0;
   std::size_t count = 0;
   for (std::size_t k = 0; k < t.size(); ++k)
-    if (t[k] > start && t[k] <= end && std::isfinite(y[k]))
+    if (t[k] > start && t[k] <= end) {
+      if (!std::isfinite(y[k]))
+        return std::nullopt;
       sum += y[k], ++count;
+    }
   return count ? std::optional<double>(sum / static_cast<double>(count)) : std::nullopt;
 }
 

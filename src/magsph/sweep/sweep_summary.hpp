@@ -23,8 +23,8 @@ struct SweepRow {
   /// first sample on (transient included), earliest first: how the run settled
   std::vector<double> period_means;
   /// The mean pressure part of the fluid's shear stress (stress_planes.csv, units eta0
-  /// gamma_dot) over the samples of the averaging window where it is defined; none without
-  /// the file or such samples
+  /// gamma_dot) over the samples of the averaging window; none without the file, or when a
+  /// sample in the window has every plane near a bead (NaN)
   std::optional<double> pressure_part;
   bool broken = false;                ///< breakups.csv has a row with event = +1
   std::optional<double> wall_seconds; ///< from run.toml

@@ -93,20 +93,26 @@ TEST(SweepSummary, ThePressurePartIsAveragedOverTheSameWindow) {
   TempDir dir;
   write_run(dir, false);
   EXPECT_FALSE(summarise_run(dir.path().string(), {}).pressure_part); // no stress_planes.csv
-  // 5 in the one-period transient (t <= 2), 0.2 after it, NaN (every plane blocked) now and then.
-  std::ofstream planes(dir.file("stress_planes.csv"));
-  planes << "step,time[T],planes,pressure_part,viscous_part,total\n";
-  for (int k = 0; k <= 200; ++k) {
-    const double t = 0.1 * k, part = t <= 2.0 + 1e-9 ? 5.0 : 0.2;
-    if (k % 7 == 3)
-      planes << k << ',' << t << ",0,nan,nan,nan\n";
-    else
-      planes << k << ',' << t << ",4," << part << ",1," << 1.0 + part << '\n';
-  }
-  planes.close();
+  // 5 in the one-period transient (t <= 2), 0.2 after it; a NaN (every plane blocked) at the
+  // sample given.
+  auto write_planes = [&](int nan_at) {
+    std::ofstream planes(dir.file("stress_planes.csv"));
+    planes << "step,time[T],planes,pressure_part,viscous_part,total\n";
+    for (int k = 0; k <= 200; ++k) {
+      const double t = 0.1 * k, part = t <= 2.0 + 1e-9 ? 5.0 : 0.2;
+      if (k == nan_at)
+        planes << k << ',' << t << ",0,nan,nan,nan\n";
+      else
+        planes << k << ',' << t << ",4," << part << ",1," << 1.0 + part << '\n';
+    }
+  };
+  write_planes(10); // in the transient: no matter
   const SweepRow row = summarise_run(dir.path().string(), {});
   ASSERT_TRUE(row.pressure_part) << row.note;
   EXPECT_NEAR(*row.pressure_part, 0.2, 1e-12);
+  // In the window: the defined samples would be a biased mean, so there is none.
+  write_planes(150);
+  EXPECT_FALSE(summarise_run(dir.path().string(), {}).pressure_part);
 }
 
 } // namespace
