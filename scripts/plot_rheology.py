@@ -154,17 +154,18 @@ def main():
                     label=f"fluid stress, {name}")
         if period:
             transient = args.transient if args.transient is not None else period
-            parts = [period_average(tp, part, period, transient) for part in (viscous, pressure)]
-            if parts[0] and parts[1]:
-                start = parts[0][2]
+            visc = period_average(tp, viscous, period, transient)
+            if visc:
+                start = visc[2]
                 blocked = sum(1 for ti, p in zip(tp, pressure) if ti > start and not math.isfinite(p))
                 if blocked:
                     print(f"stress parts: not averaged: every plane was near a bead at {blocked} "
                           f"samples of the window, and the rest are those of some chain "
                           f"orientations only (a taller cell, or scripts/stress_planes.py)")
                 else:
-                    print(f"stress parts: viscous {parts[0][0]:.4f} +- {parts[0][1]:.4f}, pressure "
-                          f"{parts[1][0]:.4f} +- {parts[1][1]:.4f} [eta0 gamma_dot] (whole periods "
+                    pres = period_average(tp, pressure, period, transient)
+                    print(f"stress parts: viscous {visc[0]:.4f} +- {visc[1]:.4f}, pressure "
+                          f"{pres[0]:.4f} +- {pres[1]:.4f} [eta0 gamma_dot] (whole periods "
                           f"after t = {start:.1f})")
     if args.mark_orientations:
         mark_orientations(ax, args.run_dir, series, chains, t, eta, span, period, scale)

@@ -125,16 +125,16 @@ std::vector<std::unique_ptr<Sampler>> default_samplers(const Simulation& sim,
                                                        std::optional<std::int64_t> resume_step) {
   std::vector<std::unique_ptr<Sampler>> out;
   out.push_back(std::make_unique<FluidSeriesSampler>(sim, dir + "/series.csv", resume_step));
-  out.push_back(std::make_unique<ProfileSampler>(sim, dir + "/profile.csv",
-                                                 sim.params().output.profile_bins, resume_step));
   const SimulationParams& p = sim.params();
+  out.push_back(std::make_unique<ProfileSampler>(sim, dir + "/profile.csv", p.output.profile_bins,
+                                                 resume_step));
   if (p.box.kind == BoxParams::Kind::Walls && p.flow.shear_rate != 0.0 &&
       p.output.stress_planes > 0)
     out.push_back(std::make_unique<StressPlanesSampler>(sim, dir + "/stress_planes.csv",
                                                         p.output.stress_planes, resume_step));
-  if (!sim.params().beads.beads.empty())
+  if (!p.beads.beads.empty())
     out.push_back(std::make_unique<BeadSampler>(sim, dir + "/beads.csv", resume_step));
-  for (const BeadSpec& b : sim.params().beads.beads)
+  for (const BeadSpec& b : p.beads.beads)
     if (b.chain >= 0) {
       out.push_back(std::make_unique<ChainSampler>(sim, dir, resume_step));
       break;

@@ -19,24 +19,31 @@ PlaneStress plane_stress(const Simulation& sim, int planes) {
     throw SetupError("plane_stress: no shear rate to scale the stress by");
   if (planes < 1)
     throw SetupError("plane_stress: at least one plane is needed");
+  const VerletList& list = sim.neighbours();
+  if (!list.split_by_kind())
+    throw SetupError("plane_stress: the neighbour list was built without kinds");
   const double rc = sim.derived().r_cut, lz = prm.box.lz;
-  std::vector<double> z0(static_cast<std::size_t>(planes), 0.5 * lz);
-  if (planes > 1)
-    for (int k = 0; k < planes; ++k)
-      z0[k] = rc + k * (lz - 2.0 * rc) / (planes - 1);
-
   const ParticleStore& s = sim.particles();
   const std::size_t n = s.size();
-  // A plane within r_cut of a boundary particle would have wall or bead pairs across it,
-  // which follow the no-slip rule, not eq. (1) between fluid particles.
-  std::vector<char> clear(z0.size(), 1);
-  for (std::size_t i = 0; i < n; ++i)
-    if (s.kind[i] == Kind::Boundary)
-      for (std::size_t k = 0; k < z0.size(); ++k)
-        if (std::abs(s.x[i].z - z0[k]) < rc)
-          clear[k] = 0;
+  // The planes used: of the requested ones, those with no boundary particle within r_cut (its
+  // wall or bead pairs across the plane follow the no-slip rule, not eq. (1) between fluid
+  // particles), in increasing z.
+  std::vector<double> z0;
+  for (int k = 0; k < planes; ++k) {
+    const double z = planes == 1 ? 0.5 * lz : rc + k * (lz - 2.0 * rc) / (planes - 1);
+    bool clear = true;
+    for (std::size_t i = 0; i < n && clear; ++i)
+      clear = s.kind[i] != Kind::Boundary || std::abs(s.x[i].z - z) >= rc;
+    if (clear)
+      z0.push_back(z);
+  }
+  PlaneStress out;
+  out.planes = static_cast<int>(z0.size());
+  if (z0.empty()) {
+    out.pressure = out.viscous = std::numeric_limits<double>::quiet_NaN();
+    return out;
+  }
 
-  const VerletList& list = sim.neighbours();
   const SphFluid& fluid = sim.fluid();
   // Per-thread sums, added in thread order afterwards: with the static schedule each thread
   // sums the same particles every time, so a resumed run writes the same digits.
@@ -52,7 +59,7 @@ PlaneStress plane_stress(const Simulation& sim, int planes) {
       if (s.kind[i] != Kind::Fluid)
         continue;
       list.decode_row(i, row.data());
-      const std::size_t m = list.split_by_kind() ? list.fluid_count(i) : 0;
+      const std::size_t m = list.fluid_count(i);
       for (std::size_t k = 0; k < m; ++k) {
         const std::uint32_t j = row[k];
         const double zi = s.x[i].z, zj = s.x[j].z;
@@ -73,21 +80,13 @@ PlaneStress plane_stress(const Simulation& sim, int planes) {
     }
   }
 
-  PlaneStress out;
   double sp = 0.0, sv = 0.0;
   for (std::size_t k = 0; k < z0.size(); ++k)
-    if (clear[k]) {
-      ++out.planes;
-      for (const std::vector<double>& local : parts)
-        sp += local[2 * k], sv += local[2 * k + 1];
-    }
+    for (const std::vector<double>& local : parts)
+      sp += local[2 * k], sv += local[2 * k + 1];
   const double scale = prm.fluid.eta0 * prm.flow.shear_rate * prm.box.lx * prm.box.ly;
-  if (out.planes == 0) {
-    out.pressure = out.viscous = std::numeric_limits<double>::quiet_NaN();
-  } else {
-    out.pressure = sp / (out.planes * scale);
-    out.viscous = sv / (out.planes * scale);
-  }
+  out.pressure = sp / (out.planes * scale);
+  out.viscous = sv / (out.planes * scale);
   return out;
 }
 
