@@ -3,7 +3,9 @@
 /// cell's fluid (examples/validation/couette_disordered.toml: 10 x 5 x 20 at dx = 0.5, walls,
 /// a jittered start in shear; 10,400 particles), one thread:
 ///   BM_WallCellStep    one full time step;
-///   BM_PlaneStress     plane_stress() over 16 planes, one sample of stress_planes.csv.
+///   BM_PlaneStress     plane_stress() over 16 planes, one sample of stress_planes.csv;
+///   BM_WallCellStepShifting  the step with particle shifting (fluid.shifting = 1), whose
+///                      concentration-gradient pass runs every step.
 /// A run samples every output.every steps: the overhead is the ratio of the two over that.
 /// items_per_second is particles per second.
 
@@ -29,12 +31,25 @@ SimulationParams wall_cell() {
   return p;
 }
 
-void BM_WallCellStep(benchmark::State& st) {
-  Simulation sim(wall_cell());
+/// Steps of the wall cell, with the list builds they took as a counter.
+void time_steps(benchmark::State& st, const SimulationParams& p) {
+  Simulation sim(p);
+  const std::int64_t builds = sim.neighbours().builds();
   for (auto _ : st)
     sim.step();
   st.SetItemsProcessed(st.iterations() * static_cast<std::int64_t>(sim.particles().size()));
   st.counters["particles"] = static_cast<double>(sim.particles().size());
+  st.counters["list_builds"] = static_cast<double>(sim.neighbours().builds() - builds);
+}
+
+void BM_WallCellStep(benchmark::State& st) {
+  time_steps(st, wall_cell());
+}
+
+void BM_WallCellStepShifting(benchmark::State& st) {
+  SimulationParams p = wall_cell();
+  p.fluid.shifting = 1.0;
+  time_steps(st, p);
 }
 
 void BM_PlaneStress(benchmark::State& st) {
@@ -47,6 +62,7 @@ void BM_PlaneStress(benchmark::State& st) {
 }
 
 BENCHMARK(BM_WallCellStep)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_WallCellStepShifting)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PlaneStress)->Arg(16)->Arg(8)->Arg(4)->Unit(benchmark::kMillisecond);
 
 } // namespace

@@ -3,11 +3,13 @@
 // Couette: walls at z = 0 and Lz move at -U and +U from t = 0; the fluid starts at rest.
 //   u(z,t) = U (2 z/Lz - 1) + U sum_{n even} 4/(n pi) sin(n pi z/Lz) exp(-n^2 pi^2 nu t/Lz^2).
 // Poiseuille: still walls, body force g along x: u(z) = g z (Lz - z) / (2 nu).
-// Resolution Lz/dx = 20 (the minimum); Mach number 0.1.
+// Resolution Lz/dx = 20 (the minimum); Mach number 0.1. Each with the paper's fluid
+// and with particle shifting (fluid.shifting = 1), to the same tolerances.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
+#include <string>
 #include <vector>
 
 #include "magsph/diagnostics/fluid_measures.hpp"
@@ -49,8 +51,16 @@ template <class Exact> double linf_error(const Simulation& sim, Exact exact) {
   return worst;
 }
 
-TEST(CouetteFlow, StartUpAndSteadyStateMatchTheSeriesSolution) {
+class CouetteFlow : public ::testing::TestWithParam<double> {};
+class PoiseuilleFlow : public ::testing::TestWithParam<double> {};
+
+std::string tag(double shifting) {
+  return shifting > 0.0 ? "_shifted" : "";
+}
+
+TEST_P(CouetteFlow, StartUpAndSteadyStateMatchTheSeriesSolution) {
   SimulationParams p = channel();
+  p.fluid.shifting = GetParam();
   const double u = 1.0;
   p.flow.shear_rate = 2.0 * u / p.box.lz;
   Simulation sim(p);
@@ -62,7 +72,9 @@ TEST(CouetteFlow, StartUpAndSteadyStateMatchTheSeriesSolution) {
     sim.advance(steps);
     const double err =
         linf_error(sim, [&](double z) { return couette_exact(z, sim.time(), u, p.box.lz, nu); });
-    measured("couette_linf_over_U_at_nu_t_over_Lz2_" + std::to_string(tau).substr(0, 4), err / u);
+    measured("couette_linf_over_U_at_nu_t_over_Lz2_" + std::to_string(tau).substr(0, 4) +
+                 tag(GetParam()),
+             err / u);
     EXPECT_LT(err / u, 0.03) << "nu t/Lz^2 = " << tau;
   }
 
@@ -88,16 +100,17 @@ TEST(CouetteFlow, StartUpAndSteadyStateMatchTheSeriesSolution) {
   double worst = 0.0;
   for (int b = 0; b < layers; ++b)
     worst = std::max(worst, std::abs(mean_vx[b] - u * (2.0 * prof.z[b] / p.box.lz - 1.0)));
-  measured("couette_steady_linf_over_U", worst / u);
-  measured("couette_steady_eta_over_eta0", eta);
+  measured("couette_steady_linf_over_U" + tag(GetParam()), worst / u);
+  measured("couette_steady_eta_over_eta0" + tag(GetParam()), eta);
   EXPECT_LT(worst / u, 0.01) << "steady state";
   EXPECT_NEAR(eta, 1.0, 0.01);
   // The two walls feel equal and opposite forces at steady state.
   EXPECT_NEAR(f_bottom, -f_top, 0.01 * std::abs(f_top));
 }
 
-TEST(PoiseuilleFlow, SteadyMaximumVelocityMatchesTheAnalyticValue) {
+TEST_P(PoiseuilleFlow, SteadyMaximumVelocityMatchesTheAnalyticValue) {
   SimulationParams p = channel();
+  p.fluid.shifting = GetParam();
   const double nu = p.fluid.eta0 / p.fluid.rho0;
   const double u_max = 1.0;
   p.flow.body_force = {8.0 * nu * u_max / (p.box.lz * p.box.lz), 0.0, 0.0};
@@ -114,11 +127,18 @@ TEST(PoiseuilleFlow, SteadyMaximumVelocityMatchesTheAnalyticValue) {
   // The two central layers sit dx/2 off the centre line: compare with the exact value there.
   const double z_c = 0.5 * p.box.lz - 0.5 * p.fluid.dx;
   const double exact_c = g * z_c * (p.box.lz - z_c) / (2.0 * nu);
-  measured("poiseuille_umax_over_exact", u_peak / exact_c);
-  measured("poiseuille_linf_over_umax", worst / u_max);
+  measured("poiseuille_umax_over_exact" + tag(GetParam()), u_peak / exact_c);
+  measured("poiseuille_linf_over_umax" + tag(GetParam()), worst / u_max);
   EXPECT_NEAR(u_peak / exact_c, 1.0, 0.02);
   EXPECT_LT(worst / u_max, 0.02);
 }
+
+std::string shifting_name(const ::testing::TestParamInfo<double>& info) {
+  return info.param > 0.0 ? "Shifting" : "Paper";
+}
+
+INSTANTIATE_TEST_SUITE_P(Fluid, CouetteFlow, ::testing::Values(0.0, 1.0), shifting_name);
+INSTANTIATE_TEST_SUITE_P(Fluid, PoiseuilleFlow, ::testing::Values(0.0, 1.0), shifting_name);
 
 } // namespace
 } // namespace magsph

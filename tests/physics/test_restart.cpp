@@ -100,6 +100,31 @@ TEST_P(Restart, StoppedAndResumedEqualsUninterrupted) {
   EXPECT_EQ(a.state.bodies.back().angular_velocity.y, b.state.bodies.back().angular_velocity.y);
 }
 
+TEST_P(Restart, WithParticleShiftingStoppedAndResumedEqualsUninterrupted) {
+  // Shifting moves the fluid at the end of each step from that step's densities: the
+  // checkpoint's positions are the shifted ones and the resumed run goes on from them.
+  const auto shifted = [&](const std::string& name) {
+    JobOptions o = job(name);
+    o.overrides.push_back("fluid.shifting=1.0");
+    return o;
+  };
+  const JobResult full = run_job(shifted("full"));
+  ASSERT_FALSE(full.interrupted);
+  JobOptions first = shifted("split");
+  first.stop_at_step = 23;
+  ASSERT_TRUE(run_job(first).interrupted);
+  JobOptions second = shifted("split");
+  second.resume = true;
+  const JobResult resumed = run_job(second);
+  EXPECT_EQ(resumed.step, full.step);
+  EXPECT_TRUE(resumed.warning.empty()) << resumed.warning;
+  expect_same_outputs("full", "split");
+  // Not the run without shifting.
+  const JobResult plain = run_job(job("plain"));
+  ASSERT_FALSE(plain.interrupted);
+  EXPECT_NE(read_text(root_ / "full" / "series.csv"), read_text(root_ / "plain" / "series.csv"));
+}
+
 TEST_P(Restart, AResumedRunWithoutAStressFileStartsOneAtTheResumeStep) {
   // A run directory written before stress_planes.csv existed: the resumed run starts the file
   // and its rows are those of an uninterrupted run from there on.

@@ -107,9 +107,35 @@ void Simulation::step() {
   bodies_.kick(h);
   lubricate(h);
   bodies_.place(store_, surfaces_, box_);
+  if (derived_.shifting_diffusivity > 0.0)
+    shift_fluid();
 
   time_ += dt_;
   ++step_;
+}
+
+void Simulation::shift_fluid() {
+  // At the end of the step, from the densities of this step's force evaluation: the forces
+  // a(n+1) kept for the next kick were taken a shift earlier, an O(D_s dt / h) difference. The
+  // particles keep their velocities, so momentum is exactly conserved (docs/MODEL.md,
+  // "Particle shifting").
+  const std::size_t n = store_.size();
+  shift_.resize(n);
+  fluid_.concentration_gradient(list_, store_, scratch_, shift_);
+  const double factor = -derived_.shifting_diffusivity * dt_;
+  Vec3* x = store_.x.data();
+  const Vec3* g = shift_.data();
+  const Kind* kind = store_.kind.data();
+  double max2 = 0.0;
+#pragma omp parallel for schedule(static) reduction(max : max2) num_threads(scratch_.threads())
+  for (std::size_t i = 0; i < n; ++i) {
+    if (kind[i] != Kind::Fluid)
+      continue;
+    const Vec3 dr = g[i] * factor;
+    x[i] = box_.wrap(x[i] + dr);
+    max2 = std::max(max2, norm2(dr));
+  }
+  list_.note_displacement(std::sqrt(max2));
 }
 
 void Simulation::reorder() {
@@ -189,7 +215,7 @@ void Simulation::restore(const DynamicState& s) {
 }
 
 std::size_t Simulation::bytes() const noexcept {
-  return store_.bytes() + list_.bytes() + scratch_.bytes();
+  return store_.bytes() + list_.bytes() + scratch_.bytes() + shift_.capacity() * sizeof(Vec3);
 }
 
 } // namespace magsph

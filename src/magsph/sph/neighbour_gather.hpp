@@ -91,6 +91,19 @@ gather_differences(const Vec3 a, const std::uint32_t* __restrict idx, const std:
   }
 }
 
+/// o_k = base[idx[k]] for k < len.
+MAGSPH_SCALAR_LOOPS inline void gather_values(const std::uint32_t* __restrict idx,
+                                              const std::size_t len, const double* __restrict base,
+                                              double* __restrict out) noexcept {
+  std::size_t k = 0;
+#if MAGSPH_LANE_GATHER
+  for (; k + detail::kGatherLanes <= len; k += detail::kGatherLanes)
+    _mm512_storeu_pd(out + k, _mm512_i32gather_pd(detail::load_indices(idx + k), base, 8));
+#endif
+  for (; k < len; ++k)
+    out[k] = base[idx[k]];
+}
+
 /// The force pass's two pair sums for k < len, j = idx[k]:
 ///   sum_inv_k = inv_di2 + inv_d2[j]          (1/d_i^2 + 1/d_j^2)
 ///   sum_p_k   = p_over_di2 + p[j] inv_d2[j]  (P_i/d_i^2 + P_j/d_j^2)

@@ -60,6 +60,40 @@ double density_row(const Box box, const QuinticKernel kernel, const Vec3 xi,
   return di;
 }
 
+/// sum_j W'(r_ij) e_ij / d_j over row i, the concentration gradient's pairs; each pair's
+/// opposite, -W'(r_ij) e_ij / d_i, is added to out[j]. Branch-free like density_row.
+Vec3 gradient_row(const Box box, const QuinticKernel kernel, const Vec3 xi, const double inv_di,
+                  std::span<const std::uint32_t> row, const Vec3* __restrict x,
+                  const double* __restrict d, Vec3* __restrict out) {
+  const std::uint32_t* idx = row.data();
+  const std::size_t m = row.size();
+  const double r2_floor = 1e-30 * kernel.cutoff() * kernel.cutoff();
+  double gx = 0.0, gy = 0.0, gz = 0.0;
+  for (std::size_t k0 = 0; k0 < m; k0 += kChunk) {
+    const std::size_t len = std::min(kChunk, m - k0);
+    alignas(64) double dx[kChunk], dy[kChunk], dz[kChunk], dj[kChunk];
+    gather_differences(xi, idx + k0, len, x, dx, dy, dz);
+    gather_values(idx + k0, len, d, dj);
+    double ix[kChunk], iy[kChunk], iz[kChunk], jx[kChunk], jy[kChunk], jz[kChunk];
+#pragma omp simd
+    for (std::size_t k = 0; k < len; ++k) {
+      const Vec3 rij = box.min_image({dx[k], dy[k], dz[k]});
+      const double r2 = std::max(norm2(rij), r2_floor);
+      const double inv_r = 1.0 / std::sqrt(r2);
+      const double scale = kernel.derivative(r2 * inv_r) * inv_r;
+      const double to_i = scale / dj[k], to_j = scale * inv_di;
+      ix[k] = rij.x * to_i, iy[k] = rij.y * to_i, iz[k] = rij.z * to_i;
+      jx[k] = rij.x * to_j, jy[k] = rij.y * to_j, jz[k] = rij.z * to_j;
+    }
+    for (std::size_t k = 0; k < len; ++k) {
+      gx += ix[k], gy += iy[k], gz += iz[k];
+      Vec3& o = out[idx[k0 + k]];
+      o.x -= jx[k], o.y -= jy[k], o.z -= jz[k];
+    }
+  }
+  return {gx, gy, gz};
+}
+
 struct FluidPairConstants {
   Box box;
   QuinticKernel kernel;
@@ -257,6 +291,55 @@ void SphFluid::compute_forces(const VerletList& list, std::span<const BodyGeomet
       out[i] += fi;
     }
     reduce_into(scratch.vectors(), a, n);
+  }
+}
+
+void SphFluid::concentration_gradient(const VerletList& list, const ParticleStore& s,
+                                      ThreadScratch& scratch, std::span<Vec3> out) const {
+  const std::size_t n = s.size();
+  if (out.size() != n)
+    throw SetupError("SphFluid::concentration_gradient: the output has the wrong size");
+  if (!list.split_by_kind())
+    throw SetupError("SphFluid::concentration_gradient: the neighbour list was built without "
+                     "kinds");
+  const Vec3* x = s.x.data();
+  const double* d = s.d.data();
+  const Kind* kind = s.kind.data();
+  Vec3* result = out.data();
+  for (std::size_t i = 0; i < n; ++i)
+    result[i] = Vec3{};
+  const double rc2 = kernel_.cutoff() * kernel_.cutoff();
+
+#pragma omp parallel num_threads(scratch.threads())
+  {
+    Vec3* g = scratch.vector(omp_get_thread_num(), result);
+    std::vector<std::uint32_t> row(list.max_row());
+#pragma omp for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vec3 xi = x[i];
+      const bool fluid_i = kind[i] == Kind::Fluid;
+      const double inv_di = 1.0 / d[i];
+      const std::size_t m = list.decode_row(i, row.data());
+      const std::size_t m_fluid = list.fluid_count(i);
+      // Fluid neighbours (listed first) in vector blocks; a boundary particle's row needs only
+      // these, a fluid particle's also its boundary neighbours.
+      Vec3 gi = gradient_row(box_, kernel_, xi, inv_di, {row.data(), m_fluid}, x, d, g);
+      for (std::size_t k = m_fluid; fluid_i && k < m; ++k) {
+        const std::uint32_t j = row[k];
+        const Vec3 rij = box_.separation(xi, x[j]);
+        const double r2 = norm2(rij);
+        if (r2 >= rc2 || r2 == 0.0)
+          continue;
+        const double r = std::sqrt(r2);
+        gi += rij * (kernel_.derivative(r) / (r * d[j]));
+      }
+      g[i] += gi;
+    }
+    reduce_into(scratch.vectors(), result, n);
+#pragma omp for schedule(static)
+    for (std::size_t i = 0; i < n; ++i)
+      if (kind[i] != Kind::Fluid)
+        result[i] = Vec3{};
   }
 }
 

@@ -61,6 +61,15 @@ public:
   /// diagnostics that need the two terms apart (diagnostics/stress_planes.hpp).
   PairForce fluid_pair_force(const ParticleStore& s, std::size_t i, std::size_t j) const noexcept;
 
+  /// The gradient of the particle concentration C(x) = sum_j W(|x - x_j|)/d_j at every fluid
+  /// particle, grad C_i = sum_j W'(r_ij) e_ij / d_j over its fluid and boundary neighbours
+  /// (e_ij = (x_i - x_j)/r_ij), from the number densities of the last density pass [L^-1]:
+  /// what particle shifting moves the fluid down (docs/MODEL.md, "Particle shifting"). Zero
+  /// on a complete lattice. Overwrites \p out (size n); entries of boundary particles are
+  /// left zero.
+  void concentration_gradient(const VerletList& list, const ParticleStore& s,
+                              ThreadScratch& scratch, std::span<Vec3> out) const;
+
   const QuinticKernel& kernel() const noexcept { return kernel_; }
   const EquationOfState& eos() const noexcept { return eos_; }
   const SphFluidParams& params() const noexcept { return params_; }

@@ -78,26 +78,48 @@ TEST(PlaneStress, AShearedLatticeCarriesTheLatticeMomentAndNoPressureStress) {
   EXPECT_NEAR(s.pressure, 0.0, 1e-9);
 }
 
-TEST(PlaneStress, OverASteadyCouetteFlowThePartsAddUpToTheWallViscosity) {
-  // A disordered fluid in steady shear: averaged over time the stress across the planes and
-  // the stress on the walls are one stress (momentum balance); the instantaneous ones differ
-  // by the fluid's momentum change between them, which averages out (measured: 1.0411 against
-  // 1.0420 over these 1000 steps, of which 0.035 in the pressure part).
+/// Wall viscosity and the two parts of the plane stress, averaged over 100 samples 10 steps
+/// apart after 300 steps of a disordered Couette flow, with particle shifting \p shifting.
+struct CouetteParts {
+  double wall = 0.0, pressure = 0.0, viscous = 0.0;
+};
+CouetteParts steady_couette_parts(double shifting) {
   SimulationParams p = couette(0.2);
   p.box.lx = p.box.ly = 1.5;
   p.box.lz = 4.0;
+  p.fluid.shifting = shifting;
   Simulation sim(p);
-  double wall = 0.0, pressure = 0.0, viscous = 0.0;
+  CouetteParts m;
   const int samples = 100;
   sim.advance(300);
   for (int k = 0; k < samples; ++k) {
     sim.advance(10);
     const PlaneStress s = plane_stress(sim, 8);
-    wall += wall_shear(sim).eta_over_eta0, pressure += s.pressure, viscous += s.viscous;
+    m.wall += wall_shear(sim).eta_over_eta0, m.pressure += s.pressure, m.viscous += s.viscous;
   }
-  wall /= samples, pressure /= samples, viscous /= samples;
-  EXPECT_NEAR(pressure + viscous, wall, 0.005 * wall);
-  EXPECT_GT(std::abs(pressure), 1e-3) << "a disordered fluid's pressure term carries some stress";
+  m.wall /= samples, m.pressure /= samples, m.viscous /= samples;
+  return m;
+}
+
+TEST(PlaneStress, OverASteadyCouetteFlowThePartsAddUpToTheWallViscosity) {
+  // A disordered fluid in steady shear: averaged over time the stress across the planes and
+  // the stress on the walls are one stress (momentum balance); the instantaneous ones differ
+  // by the fluid's momentum change between them, which averages out (measured: 1.0411 against
+  // 1.0420 over these 1000 steps, of which 0.035 in the pressure part).
+  const CouetteParts m = steady_couette_parts(0.0);
+  EXPECT_NEAR(m.pressure + m.viscous, m.wall, 0.005 * m.wall);
+  EXPECT_GT(std::abs(m.pressure), 1e-3) << "a disordered fluid's pressure term carries some stress";
+}
+
+TEST(PlaneStress, ParticleShiftingTakesTheStructureStressOutOfACouetteFlow) {
+  // The same flow with particle shifting: the pressure part, the stress of the disordered
+  // arrangement, falls to a tenth (measured 0.0350 -> 0.0034; required: below a third), the
+  // parts still add up to the wall viscosity, and the wall viscosity comes closer to eta0
+  // (1.0420 -> 1.0216; the viscous part 1.0062 -> 1.0168).
+  const CouetteParts plain = steady_couette_parts(0.0), shifted = steady_couette_parts(1.0);
+  EXPECT_LT(std::abs(shifted.pressure), plain.pressure / 3.0);
+  EXPECT_NEAR(shifted.pressure + shifted.viscous, shifted.wall, 0.005 * shifted.wall);
+  EXPECT_LT(std::abs(shifted.wall - 1.0), std::abs(plain.wall - 1.0));
 }
 
 TEST(PlaneStress, PlanesNearABeadAreLeftOutAndNoneLeftGivesNaN) {
