@@ -4,7 +4,7 @@
 /// a jittered start in shear; 10,400 particles), one thread:
 ///   BM_WallCellStep    one full time step;
 ///   BM_PlaneStress     plane_stress() over 16 planes, one sample of stress_planes.csv;
-///   BM_WallCellStepShifting  the step with particle shifting (fluid.shifting = 1), whose
+///   BM_WallCellStepShifting  the step with particle shifting (fluid.shifting = 0.1), whose
 ///                      concentration-gradient pass runs every step.
 /// A run samples every output.every steps: the overhead is the ratio of the two over that.
 /// items_per_second is particles per second.
@@ -48,7 +48,7 @@ void BM_WallCellStep(benchmark::State& st) {
 
 void BM_WallCellStepShifting(benchmark::State& st) {
   SimulationParams p = wall_cell();
-  p.fluid.shifting = 1.0;
+  p.fluid.shifting = 0.1;
   time_steps(st, p);
 }
 

@@ -137,8 +137,8 @@ std::string shifting_name(const ::testing::TestParamInfo<double>& info) {
   return info.param > 0.0 ? "Shifting" : "Paper";
 }
 
-INSTANTIATE_TEST_SUITE_P(Fluid, CouetteFlow, ::testing::Values(0.0, 1.0), shifting_name);
-INSTANTIATE_TEST_SUITE_P(Fluid, PoiseuilleFlow, ::testing::Values(0.0, 1.0), shifting_name);
+INSTANTIATE_TEST_SUITE_P(Fluid, CouetteFlow, ::testing::Values(0.0, 0.1), shifting_name);
+INSTANTIATE_TEST_SUITE_P(Fluid, PoiseuilleFlow, ::testing::Values(0.0, 0.1), shifting_name);
 
 } // namespace
 } // namespace magsph

@@ -105,7 +105,7 @@ TEST_P(Restart, WithParticleShiftingStoppedAndResumedEqualsUninterrupted) {
   // checkpoint's positions are the shifted ones and the resumed run goes on from them.
   const auto shifted = [&](const std::string& name) {
     JobOptions o = job(name);
-    o.overrides.push_back("fluid.shifting=1.0");
+    o.overrides.push_back("fluid.shifting=0.1");
     return o;
   };
   const JobResult full = run_job(shifted("full"));

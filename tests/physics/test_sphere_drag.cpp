@@ -3,7 +3,7 @@
 // mean pressure gradient that the body force stands for, and U the superficial velocity;
 // compared with Sangani & Acrivos' series (which reproduces Zick & Homsy's table). Issue
 // tolerance 10% at a/dx = 3.33; measured 3.5% and 5.5% low there, 0.4% at a/dx = 5
-// (docs/VALIDATION.md, convergence table).
+// (docs/VALIDATION.md, convergence table). Particle shifting moves it by 0.5%.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -29,13 +29,14 @@ struct Drag {
   double k, phi, balance;
 };
 
-Drag drag(int cells) {
+Drag drag(int cells, double shifting = 0.0) {
   SimulationParams p;
   p.box.kind = BoxParams::Kind::Periodic;
   p.fluid.dx = 0.3;
   p.box.lx = p.box.ly = p.box.lz = cells * p.fluid.dx;
   p.fluid.eta0 = 1.0;
   p.flow.body_force = {0.01, 0.0, 0.0};
+  p.fluid.shifting = shifting;
   const double l = p.box.lx;
   BeadSpec b;
   b.center = {l / 2, l / 2, l / 2};
@@ -60,6 +61,18 @@ TEST(SphereDrag, FixedSphereInACubicArrayMatchesZickHomsy) {
     EXPECT_NEAR(d.balance, 1.0, 0.01) << "not steady"; // F_bead = rho0 g V_fluid
     EXPECT_NEAR(ratio, 1.0, 0.10);
   }
+}
+
+TEST(SphereDrag, ParticleShiftingMovesTheDragByLessThanTheResolutionError) {
+  // Shifting (A = 0.1) rearranges the fluid at fixed momentum and pushes it off the bead's
+  // over-dense surface spots: the drag rises by 0.49% (K/K_SA 0.968 -> 0.973; 1.1% at A = 0.3),
+  // towards the reference. Required: within 1% of the unshifted drag, a third of the 3.2% that
+  // this resolution costs, and the issue's 10% of K_SA.
+  const Drag plain = drag(11), shifted = drag(11, 0.1);
+  measured("sphere_array_K_shifted_over_plain", shifted.k / plain.k);
+  EXPECT_NEAR(shifted.balance, 1.0, 0.01) << "not steady";
+  EXPECT_NEAR(shifted.k / plain.k, 1.0, 0.01);
+  EXPECT_NEAR(shifted.k / sangani_acrivos(shifted.phi), 1.0, 0.10);
 }
 
 } // namespace

@@ -178,20 +178,6 @@ void check_flow(const SimulationParams& p, Section& box, Section& flow) {
   }
 }
 
-/// Shifting scales with the reference velocity (docs/MODEL.md, "Particle shifting"): a run with
-/// none would shift nothing. After the magnetics, which may set the shear rate.
-void check_shifting(const SimulationParams& p, Section& fluid, Section& flow) {
-  if (fluid.failed("shifting") || p.fluid.shifting == 0.0 || flow.failed("shear_rate") ||
-      flow.failed("body_force") || flow.failed("reference_velocity"))
-    return;
-  const bool walls = p.box.kind == BoxParams::Kind::Walls;
-  const bool driven = walls && (p.flow.shear_rate != 0.0 || norm2(p.flow.body_force) > 0.0);
-  if (!driven && p.flow.reference_velocity == 0.0)
-    fluid.issue("shifting", "needs a velocity scale: no shear rate or body force between walls "
-                            "sets one, so set flow.reference_velocity > 0 (got shifting = " +
-                                format_number(p.fluid.shifting) + ")");
-}
-
 SimulationParams read_params(ConfigReader& reader) {
   SimulationParams p;
   Section& root = reader.root();
@@ -222,7 +208,7 @@ SimulationParams read_params(ConfigReader& reader) {
       fluid.get("no_slip_max_ratio", f.no_slip_max_ratio, in_range(0.0, 100.0, kOpen));
   f.no_slip_rigid = fluid.get("no_slip_rigid", f.no_slip_rigid);
   f.body_background_pressure = fluid.get("body_background_pressure", f.body_background_pressure);
-  f.shifting = fluid.get("shifting", f.shifting, in_range(0.0, 5.0));
+  f.shifting = fluid.get("shifting", f.shifting, in_range(0.0, 1.0));
   fluid.reject_unknown_keys();
 
   Section flow = root.section("flow");
@@ -280,7 +266,6 @@ SimulationParams read_params(ConfigReader& reader) {
   detail::read_beads(root, p);
   detail::read_interactions(root, p);
   detail::read_magnetics(root, p);
-  check_shifting(p, fluid, flow);
   root.reject_unknown_keys();
   return p;
 }
@@ -390,7 +375,7 @@ std::string to_toml(const SimulationParams& p) {
         std::string(p.fluid.body_background_pressure ? "true" : "false"),
         "boundary particles of different bodies push with the fluid's rest pressure");
   w.key("shifting", p.fluid.shifting,
-        "particle shifting coefficient A, D_s = 4 A h U_ref, in [0, 5]; 0: off");
+        "particle shifting: each step dr = -A h^2 grad C, A in [0, 1]; 0: off");
 
   w.table("flow");
   w.key("shear_rate", p.flow.shear_rate, "[T^-1] wall-driven shear rate (walls only)");

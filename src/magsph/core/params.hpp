@@ -55,9 +55,9 @@ struct FluidParams {
   /// without it a uniform pressure presses touching beads together (docs/MODEL.md, "Background
   /// pressure between bodies").
   bool body_background_pressure = true;
-  /// Particle shifting coefficient A >= 0: after each step every fluid particle moves by
-  /// -D_s dt grad C_i, D_s = 4 A h U_ref, down the gradient of the particle concentration, which
-  /// keeps the arrangement uniform under stirring (docs/MODEL.md, "Particle shifting").
+  /// Particle shifting coefficient A in [0, 1]: after each step every fluid particle moves by
+  /// -A h^2 grad C_i, down the gradient of the particle concentration, which keeps the
+  /// arrangement uniform under stirring (docs/MODEL.md, "Particle shifting").
   /// 0: off, the paper's fluid.
   double shifting = 0.0;
 };

@@ -136,7 +136,7 @@ std::string describe(const SimulationParams& p, const DerivedQuantities& q, int 
   if (p.fluid.isotropic_viscosity)
     line("viscous isotropy weight w", num(q.isotropy_weight));
   if (p.fluid.shifting > 0.0)
-    line("particle shifting D_s = 4 A h U_ref", num(q.shifting_diffusivity), "L^2 T^-1");
+    line("particle shifting D_s = A h^2 / dt", num(q.shifting_diffusivity), "L^2 T^-1");
   s += "flow\n";
   if (walls)
     line("wall speed U = gamma_dot Lz / 2", num(q.wall_speed), "L T^-1");

@@ -107,7 +107,7 @@ void Simulation::step() {
   bodies_.kick(h);
   lubricate(h);
   bodies_.place(store_, surfaces_, box_);
-  if (derived_.shifting_diffusivity > 0.0)
+  if (params_.fluid.shifting > 0.0)
     shift_fluid();
 
   time_ += dt_;
@@ -116,13 +116,13 @@ void Simulation::step() {
 
 void Simulation::shift_fluid() {
   // At the end of the step, from the densities of this step's force evaluation: the forces
-  // a(n+1) kept for the next kick were taken a shift earlier, an O(D_s dt / h) difference. The
-  // particles keep their velocities, so momentum is exactly conserved (docs/MODEL.md,
-  // "Particle shifting").
+  // a(n+1) kept for the next kick were taken a shift earlier, an O(A h^2 |grad C| / h) difference.
+  // The particles keep their velocities, so momentum is exactly conserved (docs/MODEL.md, "Particle
+  // shifting").
   const std::size_t n = store_.size();
   shift_.resize(n);
   fluid_.concentration_gradient(list_, store_, scratch_, shift_);
-  const double factor = -derived_.shifting_diffusivity * dt_;
+  const double factor = -params_.fluid.shifting * derived_.h * derived_.h;
   Vec3* x = store_.x.data();
   const Vec3* g = shift_.data();
   const Kind* kind = store_.kind.data();

@@ -95,7 +95,7 @@ private:
   void compute_forces(double t);
   /// Lubrication over dt on the bodies' velocities (the caller places their particles).
   void lubricate(double dt);
-  /// Particle shifting (fluid.shifting > 0): every fluid particle moves by -D_s dt grad C_i.
+  /// Particle shifting (fluid.shifting > 0): every fluid particle moves by -A h^2 grad C_i.
   void shift_fluid();
   /// Moves the particle in slot order[s] to slot s, in the store and the bodies.
   void apply_order(std::span<const std::uint32_t> order);

@@ -130,7 +130,6 @@ DerivedQuantities derive(const SimulationParams& p) {
   q.isotropy_weight = f.isotropic_viscosity ? lattice_isotropy_weight(f.h_over_dx) : 0.0;
   q.lattice_shear_moment = lattice_shear_moment(f.h_over_dx, true, q.isotropy_weight);
   q.viscosity_factor = f.lattice_viscosity_correction ? 1.0 / q.lattice_shear_moment : 1.0;
-  q.shifting_diffusivity = 4.0 * f.shifting * q.h * q.reference_velocity;
   q.reynolds_gap = walls && p.flow.shear_rate != 0.0
                        ? std::abs(p.flow.shear_rate) * p.box.lz * p.box.lz / nu
                        : q.poiseuille_max * p.box.lz / nu;
@@ -152,6 +151,7 @@ DerivedQuantities derive(const SimulationParams& p) {
     b.chosen = p.time.dt_safety * bound;
   }
   q.steps = static_cast<std::int64_t>(std::ceil(p.time.end_time / b.chosen - 1e-9));
+  q.shifting_diffusivity = f.shifting * q.h * q.h / b.chosen;
   return q;
 }
 

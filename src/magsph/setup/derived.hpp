@@ -48,8 +48,8 @@ struct DerivedQuantities {
   /// Weight w of the viscous pair term 1 + w K4(e_ij): lattice_isotropy_weight() with
   /// fluid.isotropic_viscosity, else 0 (the literal eq. 1).
   double isotropy_weight = 0.0;
-  /// Diffusivity of particle shifting D_s = 4 A h U_ref (A = fluid.shifting, U_ref the
-  /// reference velocity); 0 when off [L^2 T^-1].
+  /// Diffusivity of particle shifting D_s = A h^2 / dt (A = fluid.shifting: a step moves a
+  /// particle by -A h^2 grad C); 0 when off [L^2 T^-1].
   double shifting_diffusivity = 0.0;
   int nx = 0, ny = 0, nz = 0; ///< fluid lattice sites per direction
   int wall_layers = 0;        ///< boundary layers on each wall

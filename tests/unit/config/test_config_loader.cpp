@@ -84,7 +84,7 @@ TEST(ConfigLoader, FullConfigRoundTripsThroughToToml) {
   p.fluid.gamma = 1.0;
   p.fluid.rho_ref_factor = 1.5;
   p.fluid.max_mach = 0.05;
-  p.fluid.shifting = 0.75;
+  p.fluid.shifting = 0.125;
   p.flow.shear_rate = -0.75;
   p.flow.body_force = {1e-20, 0.0, -2.5e-3};
   p.flow.reference_velocity = 1.5;
@@ -169,7 +169,7 @@ TEST(ConfigLoader, OutOfRangeValuesReportTheValueReceived) {
       {"[fluid]\ngamma = 0.5", "fluid.gamma: must be >= 1 (got 0.5)"},
       {"[fluid]\nrho_ref_factor = 0.0", "fluid.rho_ref_factor: must be in (0, 1.5] (got 0)"},
       {"[fluid]\nmax_mach = 0.6", "fluid.max_mach: must be in (0, 0.5] (got 0.6)"},
-      {"[fluid]\nshifting = -0.1", "fluid.shifting: must be in [0, 5] (got -0.1)"},
+      {"[fluid]\nshifting = -0.1", "fluid.shifting: must be in [0, 1] (got -0.1)"},
       {"[flow]\nshear_rate = nan", "flow.shear_rate: must be finite (got nan)"},
       {"[flow]\nbody_force = [0, inf, 0]", "flow.body_force: component y must be finite (got inf)"},
       {"[flow]\nreference_velocity = -1", "flow.reference_velocity: must be >= 0 (got -1)"},
@@ -225,20 +225,6 @@ TEST(ConfigLoader, ShearNeedsWalls) {
   EXPECT_EQ(issue_of("[box]\nkind = \"periodic\"\n[flow]\nshear_rate = 1.0\n"),
             "cfg.toml:4:14: flow.shear_rate: must be 0 with box.kind = \"periodic\" (shear is "
             "driven by the walls) (got 1)");
-}
-
-TEST(ConfigLoader, ShiftingNeedsAVelocityScale) {
-  // Shifting scales with the reference velocity: a fluid at rest in a periodic box has none.
-  EXPECT_EQ(issue_of("[box]\nkind = \"periodic\"\n[fluid]\nshifting = 1.0\n"),
-            "cfg.toml:4:12: fluid.shifting: needs a velocity scale: no shear rate or body force "
-            "between walls sets one, so set flow.reference_velocity > 0 (got shifting = 1)");
-  EXPECT_NO_THROW((void)parse_config("[box]\nkind = \"periodic\"\n[fluid]\nshifting = 1.0\n"
-                                     "[flow]\nreference_velocity = 0.1\n",
-                                     "cfg.toml"));
-  EXPECT_NO_THROW(
-      (void)parse_config("[fluid]\nshifting = 1.0\n[flow]\nshear_rate = 0.1\n", "cfg.toml"));
-  EXPECT_NO_THROW(
-      (void)parse_config("[box]\nkind = \"periodic\"\n[fluid]\nshifting = 0.0\n", "cfg.toml"));
 }
 
 TEST(ConfigLoader, SyntaxErrorBecomesAnIssueWithLocation) {

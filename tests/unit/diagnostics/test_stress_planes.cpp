@@ -112,12 +112,12 @@ TEST(PlaneStress, OverASteadyCouetteFlowThePartsAddUpToTheWallViscosity) {
 }
 
 TEST(PlaneStress, ParticleShiftingTakesTheStructureStressOutOfACouetteFlow) {
-  // The same flow with particle shifting: the pressure part, the stress of the disordered
-  // arrangement, falls to a tenth (measured 0.0350 -> 0.0034; required: below a third), the
-  // parts still add up to the wall viscosity, and the wall viscosity comes closer to eta0
-  // (1.0420 -> 1.0216; the viscous part 1.0062 -> 1.0168).
-  const CouetteParts plain = steady_couette_parts(0.0), shifted = steady_couette_parts(1.0);
-  EXPECT_LT(std::abs(shifted.pressure), plain.pressure / 3.0);
+  // The same flow with particle shifting (A = 0.1): the pressure part, the stress of the
+  // disordered arrangement, falls by a factor 35 (measured 0.0350 -> 0.0010; required: below
+  // a tenth), the parts still add up to the wall viscosity, and the wall viscosity comes
+  // closer to eta0 (1.0420 -> 1.0165; the viscous part 1.0062 -> 1.0139).
+  const CouetteParts plain = steady_couette_parts(0.0), shifted = steady_couette_parts(0.1);
+  EXPECT_LT(std::abs(shifted.pressure), plain.pressure / 10.0);
   EXPECT_NEAR(shifted.pressure + shifted.viscous, shifted.wall, 0.005 * shifted.wall);
   EXPECT_LT(std::abs(shifted.wall - 1.0), std::abs(plain.wall - 1.0));
 }

@@ -1,7 +1,7 @@
 // Particle shifting (docs/MODEL.md, "Particle shifting"): the concentration gradient is the
 // derivative of C(x) = sum_j W(|x - x_j|)/d_j, vanishes on the complete lattice, walls included,
 // and sends a displaced particle straight back to its site; a run with shifting keeps a
-// stirred fluid more uniform than one without.
+// sheared disordered fluid more uniform than one without.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -24,7 +24,6 @@ SimulationParams box_of(BoxParams::Kind kind, double jitter) {
   p.box.lz = 2.5;
   p.fluid.dx = 0.25;
   p.flow.jitter = jitter;
-  p.flow.reference_velocity = 0.1;
   p.threads = 1;
   return p;
 }
@@ -131,16 +130,15 @@ double density_spread(const SimulationParams& p, int steps) {
 }
 
 TEST(ParticleShifting, KeepsADisorderedShearedFluidMoreUniform) {
-  // Couette flow from a disordered start: with shifting the density spread falls well below
-  // that of the same run without it.
+  // Couette flow from a disordered start: after 400 steps with shifting (A = 0.1) the density
+  // spread is 5.7 times smaller than without (0.00099 against 0.0057; required: 3 times).
   SimulationParams p = box_of(BoxParams::Kind::Walls, 0.2);
   p.flow.shear_rate = 0.1;
   p.flow.initial = FlowParams::Initial::Shear;
-  p.flow.reference_velocity = 0.0;
   const double without = density_spread(p, 400);
-  p.fluid.shifting = 1.0;
+  p.fluid.shifting = 0.1;
   const double with = density_spread(p, 400);
-  EXPECT_LT(with, 0.5 * without) << "without " << without << ", with " << with;
+  EXPECT_LT(with, without / 3.0) << "without " << without << ", with " << with;
 }
 
 } // namespace
