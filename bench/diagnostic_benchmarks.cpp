@@ -31,9 +31,12 @@ SimulationParams wall_cell() {
   return p;
 }
 
-/// Steps of the wall cell, with the list builds they took as a counter.
+/// Steps of the wall cell after 200 steps (the jittered start's fast rearrangement, with its
+/// frequent list builds and, with shifting, its large first shifts, is over), with the list
+/// builds they took as a counter.
 void time_steps(benchmark::State& st, const SimulationParams& p) {
   Simulation sim(p);
+  sim.advance(200);
   const std::int64_t builds = sim.neighbours().builds();
   for (auto _ : st)
     sim.step();

@@ -64,16 +64,16 @@ double density_row(const Box box, const QuinticKernel kernel, const Vec3 xi,
 /// opposite, -W'(r_ij) e_ij / d_i, is added to out[j]. Branch-free like density_row.
 Vec3 gradient_row(const Box box, const QuinticKernel kernel, const Vec3 xi, const double inv_di,
                   std::span<const std::uint32_t> row, const Vec3* __restrict x,
-                  const double* __restrict d, Vec3* __restrict out) {
+                  const double* __restrict inv_d, Vec3* __restrict out) {
   const std::uint32_t* idx = row.data();
   const std::size_t m = row.size();
   const double r2_floor = 1e-30 * kernel.cutoff() * kernel.cutoff();
   double gx = 0.0, gy = 0.0, gz = 0.0;
   for (std::size_t k0 = 0; k0 < m; k0 += kChunk) {
     const std::size_t len = std::min(kChunk, m - k0);
-    alignas(64) double dx[kChunk], dy[kChunk], dz[kChunk], dj[kChunk];
+    alignas(64) double dx[kChunk], dy[kChunk], dz[kChunk], inv_dj[kChunk];
     gather_differences(xi, idx + k0, len, x, dx, dy, dz);
-    gather_values(idx + k0, len, d, dj);
+    gather_values(idx + k0, len, inv_d, inv_dj);
     double ix[kChunk], iy[kChunk], iz[kChunk], jx[kChunk], jy[kChunk], jz[kChunk];
 #pragma omp simd
     for (std::size_t k = 0; k < len; ++k) {
@@ -81,7 +81,7 @@ Vec3 gradient_row(const Box box, const QuinticKernel kernel, const Vec3 xi, cons
       const double r2 = std::max(norm2(rij), r2_floor);
       const double inv_r = 1.0 / std::sqrt(r2);
       const double scale = kernel.derivative(r2 * inv_r) * inv_r;
-      const double to_i = scale / dj[k], to_j = scale * inv_di;
+      const double to_i = scale * inv_dj[k], to_j = scale * inv_di;
       ix[k] = rij.x * to_i, iy[k] = rij.y * to_i, iz[k] = rij.z * to_i;
       jx[k] = rij.x * to_j, jy[k] = rij.y * to_j, jz[k] = rij.z * to_j;
     }
@@ -303,11 +303,14 @@ void SphFluid::concentration_gradient(const VerletList& list, const ParticleStor
     throw SetupError("SphFluid::concentration_gradient: the neighbour list was built without "
                      "kinds");
   const Vec3* x = s.x.data();
-  const double* d = s.d.data();
   const Kind* kind = s.kind.data();
   Vec3* result = out.data();
-  for (std::size_t i = 0; i < n; ++i)
+  std::vector<double> inverse(n);
+  for (std::size_t i = 0; i < n; ++i) {
     result[i] = Vec3{};
+    inverse[i] = 1.0 / s.d[i];
+  }
+  const double* inv_d = inverse.data();
   const double rc2 = kernel_.cutoff() * kernel_.cutoff();
 
 #pragma omp parallel num_threads(scratch.threads())
@@ -318,12 +321,12 @@ void SphFluid::concentration_gradient(const VerletList& list, const ParticleStor
     for (std::size_t i = 0; i < n; ++i) {
       const Vec3 xi = x[i];
       const bool fluid_i = kind[i] == Kind::Fluid;
-      const double inv_di = 1.0 / d[i];
+      const double inv_di = inv_d[i];
       const std::size_t m = list.decode_row(i, row.data());
       const std::size_t m_fluid = list.fluid_count(i);
       // Fluid neighbours (listed first) in vector blocks; a boundary particle's row needs only
       // these, a fluid particle's also its boundary neighbours.
-      Vec3 gi = gradient_row(box_, kernel_, xi, inv_di, {row.data(), m_fluid}, x, d, g);
+      Vec3 gi = gradient_row(box_, kernel_, xi, inv_di, {row.data(), m_fluid}, x, inv_d, g);
       for (std::size_t k = m_fluid; fluid_i && k < m; ++k) {
         const std::uint32_t j = row[k];
         const Vec3 rij = box_.separation(xi, x[j]);
@@ -331,7 +334,7 @@ void SphFluid::concentration_gradient(const VerletList& list, const ParticleStor
         if (r2 >= rc2 || r2 == 0.0)
           continue;
         const double r = std::sqrt(r2);
-        gi += rij * (kernel_.derivative(r) / (r * d[j]));
+        gi += rij * (kernel_.derivative(r) / r * inv_d[j]);
       }
       g[i] += gi;
     }
