@@ -5,6 +5,8 @@
 
 #include <filesystem>
 #include <fstream>
+#include <string>
+#include <vector>
 
 #include "magsph/core/error.hpp"
 #include "magsph/io/checkpoint.hpp"
@@ -57,6 +59,28 @@ protected:
     o.dir = (root_ / name).string();
     return o;
   }
+  /// Runs "full" uninterrupted and "split" stopped at step 23 and resumed, each with the
+  /// \p extra overrides, and checks the stop and the resume.
+  void run_full_and_split(const std::vector<std::string>& extra = {}) const {
+    const auto with = [&](const std::string& name) {
+      JobOptions o = job(name);
+      o.overrides.insert(o.overrides.end(), extra.begin(), extra.end());
+      return o;
+    };
+    const JobResult full = run_job(with("full"));
+    ASSERT_FALSE(full.interrupted);
+    JobOptions first = with("split");
+    first.stop_at_step = 23;
+    const JobResult stopped = run_job(first);
+    ASSERT_TRUE(stopped.interrupted);
+    EXPECT_EQ(stopped.step, 23);
+    JobOptions second = with("split");
+    second.resume = true;
+    const JobResult resumed = run_job(second);
+    EXPECT_FALSE(resumed.interrupted);
+    EXPECT_EQ(resumed.step, full.step);
+    EXPECT_TRUE(resumed.warning.empty()) << resumed.warning;
+  }
   void expect_same_outputs(const std::string& a, const std::string& b) const {
     for (const char* f :
          {"series.csv", "profile.csv", "beads.csv", "stress_planes.csv", "particles.xdmf"}) {
@@ -75,19 +99,7 @@ protected:
 };
 
 TEST_P(Restart, StoppedAndResumedEqualsUninterrupted) {
-  const JobResult full = run_job(job("full"));
-  ASSERT_FALSE(full.interrupted);
-  JobOptions first = job("split");
-  first.stop_at_step = 23;
-  const JobResult stopped = run_job(first);
-  ASSERT_TRUE(stopped.interrupted);
-  EXPECT_EQ(stopped.step, 23);
-  JobOptions second = job("split");
-  second.resume = true;
-  const JobResult resumed = run_job(second);
-  EXPECT_FALSE(resumed.interrupted);
-  EXPECT_EQ(resumed.step, full.step);
-  EXPECT_TRUE(resumed.warning.empty()) << resumed.warning;
+  ASSERT_NO_FATAL_FAILURE(run_full_and_split());
   expect_same_outputs("full", "split");
   // The final checkpoints agree bit for bit too.
   const LoadedCheckpoint a = read_checkpoint((root_ / "full").string());
@@ -103,21 +115,7 @@ TEST_P(Restart, StoppedAndResumedEqualsUninterrupted) {
 TEST_P(Restart, WithParticleShiftingStoppedAndResumedEqualsUninterrupted) {
   // Shifting moves the fluid at the end of each step from that step's densities: the
   // checkpoint's positions are the shifted ones and the resumed run goes on from them.
-  const auto shifted = [&](const std::string& name) {
-    JobOptions o = job(name);
-    o.overrides.push_back("fluid.shifting=0.1");
-    return o;
-  };
-  const JobResult full = run_job(shifted("full"));
-  ASSERT_FALSE(full.interrupted);
-  JobOptions first = shifted("split");
-  first.stop_at_step = 23;
-  ASSERT_TRUE(run_job(first).interrupted);
-  JobOptions second = shifted("split");
-  second.resume = true;
-  const JobResult resumed = run_job(second);
-  EXPECT_EQ(resumed.step, full.step);
-  EXPECT_TRUE(resumed.warning.empty()) << resumed.warning;
+  ASSERT_NO_FATAL_FAILURE(run_full_and_split({"fluid.shifting=0.1"}));
   expect_same_outputs("full", "split");
   // Not the run without shifting.
   const JobResult plain = run_job(job("plain"));
