@@ -22,6 +22,8 @@ public:
   }
 
   const Vec3& length() const noexcept { return length_; }
+  /// 1/L in the periodic directions, 0 in the others (the factors of min_image).
+  const Vec3& inverse_length() const noexcept { return inv_length_; }
   bool periodic(int k) const noexcept { return periodic_[k]; }
 
   /// The minimum-image separation a - b. Exact for |a - b| < 1.5 L in periodic directions,

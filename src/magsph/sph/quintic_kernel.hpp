@@ -19,6 +19,8 @@ public:
 
   constexpr double h() const noexcept { return h_; }
   constexpr double cutoff() const noexcept { return 3.0 * h_; }
+  /// The normalisation sigma = 1/(120 pi h^3) [L^-3].
+  constexpr double sigma() const noexcept { return sigma_; }
 
   /// W(r) [L^-3]
   constexpr double value(double r) const noexcept {

@@ -8,7 +8,9 @@
 
 #include "magsph/core/error.hpp"
 #include "magsph/sph/cubic_harmonic.hpp"
+#include "magsph/sph/fluid_pair_term.hpp"
 #include "magsph/sph/neighbour_gather.hpp"
+#include "magsph/sph/pair_lanes.hpp"
 
 namespace magsph {
 namespace {
@@ -94,15 +96,6 @@ Vec3 gradient_row(const Box box, const QuinticKernel kernel, const Vec3 xi, cons
   return {gx, gy, gz};
 }
 
-struct FluidPairConstants {
-  Box box;
-  QuinticKernel kernel;
-  double visc;     ///< (D + 2) eta0
-  double inv_m;    ///< 1 / m
-  double r2_floor; ///< r^2 floor: a coincident pair (r_ij = 0) adds zero rather than NaN
-  double isotropy; ///< w of the viscous weight 1 + w K4(e_ij)
-};
-
 /// The eq. (1) acceleration of fluid particle i from the fluid particles of its row; each
 /// pair's opposite is subtracted from out[j]. Isotropic: the viscous term weighted by
 /// 1 + w K4(e_ij).
@@ -116,26 +109,35 @@ Vec3 fluid_row(const FluidPairConstants c, std::size_t i, std::span<const std::u
   const std::uint32_t* idx = row.data();
   const std::size_t m = row.size();
   double fx = 0.0, fy = 0.0, fz = 0.0;
+#if MAGSPH_LANE_GATHER
+  const detail::PairLaneConstants lanes(c);
+#endif
   for (std::size_t k0 = 0; k0 < m; k0 += kChunk) {
     const std::size_t len = std::min(kChunk, m - k0);
-    // The neighbours' data in unit-stride blocks (neighbour_gather.hpp).
+    alignas(64) double gx[kChunk], gy[kChunk], gz[kChunk];
+    std::size_t done = 0; // pairs computed in registers (pair_lanes.hpp)
+#if MAGSPH_LANE_GATHER
+    if constexpr (!Isotropic)
+      for (; done + detail::kGatherLanes <= len; done += detail::kGatherLanes) {
+        const detail::Lanes3 g =
+            detail::force_lanes(lanes, xi, vi, inv_di2, pi, x, v, p, inv_d2, idx + k0 + done);
+        _mm512_store_pd(gx + done, g.x), _mm512_store_pd(gy + done, g.y);
+        _mm512_store_pd(gz + done, g.z);
+      }
+#endif
+    const std::size_t rest = len - done;
+    const std::uint32_t* rest_idx = idx + k0 + done;
+    // The other neighbours' data in unit-stride blocks (neighbour_gather.hpp).
     alignas(64) double dx[kChunk], dy[kChunk], dz[kChunk], ux[kChunk], uy[kChunk], uz[kChunk],
         sum_inv[kChunk], sum_p[kChunk];
-    gather_differences(xi, idx + k0, len, x, dx, dy, dz);
-    gather_differences(vi, idx + k0, len, v, ux, uy, uz);
-    gather_pair_sums(inv_di2, pi, idx + k0, len, p, inv_d2, sum_inv, sum_p);
-    double gx[kChunk], gy[kChunk], gz[kChunk];
+    gather_differences(xi, rest_idx, rest, x, dx, dy, dz);
+    gather_differences(vi, rest_idx, rest, v, ux, uy, uz);
+    gather_pair_sums(inv_di2, pi, rest_idx, rest, p, inv_d2, sum_inv, sum_p);
 #pragma omp simd
-    for (std::size_t k = 0; k < len; ++k) {
-      const Vec3 rij = c.box.min_image({dx[k], dy[k], dz[k]});
-      const double r2 = std::max(norm2(rij), c.r2_floor);
-      const double inv_r = 1.0 / std::sqrt(r2);
-      const double wp = c.kernel.derivative(r2 * inv_r);
-      double visc_term = c.visc * sum_inv[k] * dot(rij, Vec3{ux[k], uy[k], uz[k]}) * inv_r * inv_r;
-      if constexpr (Isotropic)
-        visc_term *= 1.0 + c.isotropy * cubic_harmonic(rij.x, rij.y, rij.z, inv_r * inv_r);
-      const double scale = (visc_term - sum_p[k]) * wp * inv_r * c.inv_m;
-      gx[k] = rij.x * scale, gy[k] = rij.y * scale, gz[k] = rij.z * scale;
+    for (std::size_t k = 0; k < rest; ++k) {
+      const Vec3 g = fluid_pair_term<Isotropic>(c, {dx[k], dy[k], dz[k]}, {ux[k], uy[k], uz[k]},
+                                                sum_inv[k], sum_p[k]);
+      gx[done + k] = g.x, gy[done + k] = g.y, gz[done + k] = g.z;
     }
     for (std::size_t k = 0; k < len; ++k) {
       fx += gx[k], fy += gy[k], fz += gz[k];

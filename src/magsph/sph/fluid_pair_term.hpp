@@ -1,0 +1,45 @@
+#pragma once
+/// \file fluid_pair_term.hpp
+/// The eq. (1) acceleration of a fluid particle i from one fluid neighbour j (DESIGN.md §1):
+///   a_ij = [ (D + 2) eta0 (1/d_i^2 + 1/d_j^2) (r_ij . v_ij) / r^2
+///            - (P_i/d_i^2 + P_j/d_j^2) ] W'(r) r_ij / (r m),
+/// with the viscous part weighted by 1 + w K4(e_ij) when the isotropic term is on. One
+/// function for the force pass's portable loop and its AVX-512 lanes' tests
+/// (pair_lanes.hpp), so that both are held to the same operations in the same order.
+
+#include <algorithm>
+#include <cmath>
+
+#include "magsph/core/box.hpp"
+#include "magsph/core/vec3.hpp"
+#include "magsph/sph/cubic_harmonic.hpp"
+#include "magsph/sph/quintic_kernel.hpp"
+
+namespace magsph {
+
+struct FluidPairConstants {
+  Box box;
+  QuinticKernel kernel;
+  double visc;     ///< (D + 2) eta0
+  double inv_m;    ///< 1 / m
+  double r2_floor; ///< r^2 floor: a coincident pair (r_ij = 0) adds zero rather than NaN
+  double isotropy; ///< w of the viscous weight 1 + w K4(e_ij)
+};
+
+/// a_ij for d = x_i - x_j (before the minimum image), u = v_i - v_j,
+/// sum_inv = 1/d_i^2 + 1/d_j^2 and sum_p = P_i/d_i^2 + P_j/d_j^2. Zero beyond the cut-off.
+template <bool Isotropic>
+inline Vec3 fluid_pair_term(const FluidPairConstants& c, const Vec3 d, const Vec3 u,
+                            const double sum_inv, const double sum_p) noexcept {
+  const Vec3 rij = c.box.min_image(d);
+  const double r2 = std::max(norm2(rij), c.r2_floor);
+  const double inv_r = 1.0 / std::sqrt(r2);
+  const double wp = c.kernel.derivative(r2 * inv_r);
+  double visc_term = c.visc * sum_inv * dot(rij, u) * inv_r * inv_r;
+  if constexpr (Isotropic)
+    visc_term *= 1.0 + c.isotropy * cubic_harmonic(rij.x, rij.y, rij.z, inv_r * inv_r);
+  const double scale = (visc_term - sum_p) * wp * inv_r * c.inv_m;
+  return rij * scale;
+}
+
+} // namespace magsph

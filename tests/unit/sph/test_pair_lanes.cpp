@@ -1,0 +1,93 @@
+// The force pass's AVX-512 lanes: every lane equals the portable pair term bit for bit, in a
+// periodic box and between walls, for pairs across the periodic boundary, beyond the cut-off
+// and coincident. Without AVX-512 there are no lanes to test (the sanitizer build).
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include "magsph/sph/fluid_pair_term.hpp"
+#include "magsph/sph/pair_lanes.hpp"
+
+namespace magsph {
+namespace {
+
+#if MAGSPH_LANE_GATHER
+struct Particles {
+  std::vector<Vec3> x, v;
+  std::vector<double> p, inv_d2;
+};
+
+// n particles spread over a box 2 r_cut wide, so that about half of all pairs lie within the
+// cut-off and many reach it across the periodic boundary; particle 1 sits on particle 0.
+Particles make_particles(std::size_t n, const Vec3& length) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  Particles s;
+  for (std::size_t i = 0; i < n; ++i) {
+    s.x.push_back({length.x * u(rng), length.y * u(rng), length.z * u(rng)});
+    s.v.push_back({u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5});
+    s.p.push_back(2.0 * u(rng) - 0.5);
+    s.inv_d2.push_back(0.8 + 0.4 * u(rng));
+  }
+  s.x[1] = s.x[0];
+  return s;
+}
+
+// Every lane of force_lanes against fluid_pair_term<false> for rows i = 0..n-9, j = i+1..i+8.
+void expect_lanes_equal_pair_terms(const Box& box) {
+  const QuinticKernel kernel(0.3);
+  const FluidPairConstants c{box, kernel, 5.0 * 0.5, 1.0 / 0.027, 1e-30 * 0.81, 0.0};
+  const detail::PairLaneConstants lanes(c);
+  const Particles s = make_particles(64, box.length());
+  std::size_t inside = 0, across = 0, coincident = 0;
+  for (std::uint32_t i = 0; i + 9 <= s.x.size(); ++i) {
+    std::uint32_t idx[8];
+    for (std::uint32_t k = 0; k < 8; ++k)
+      idx[k] = i + 1 + k;
+    const double inv_di2 = s.inv_d2[i], p_over_di2 = s.p[i] * inv_di2;
+    const detail::Lanes3 g =
+        detail::force_lanes(lanes, s.x[i], s.v[i], inv_di2, p_over_di2, s.x.data(), s.v.data(),
+                            s.p.data(), s.inv_d2.data(), idx);
+    alignas(64) double gx[8], gy[8], gz[8];
+    _mm512_store_pd(gx, g.x), _mm512_store_pd(gy, g.y), _mm512_store_pd(gz, g.z);
+    for (std::size_t k = 0; k < 8; ++k) {
+      const std::uint32_t j = idx[k];
+      const Vec3 d = s.x[i] - s.x[j];
+      const Vec3 want = fluid_pair_term<false>(c, d, s.v[i] - s.v[j], inv_di2 + s.inv_d2[j],
+                                               p_over_di2 + s.p[j] * s.inv_d2[j]);
+      ASSERT_EQ(gx[k], want.x) << "i " << i << " j " << j;
+      ASSERT_EQ(gy[k], want.y) << "i " << i << " j " << j;
+      ASSERT_EQ(gz[k], want.z) << "i " << i << " j " << j;
+      const double r = norm(box.min_image(d));
+      inside += r < kernel.cutoff() && r > 0.0;
+      across += r < kernel.cutoff() && norm(d) > kernel.cutoff();
+      coincident += r == 0.0;
+    }
+  }
+  // The rows cover what they are meant to: pairs inside the cut-off, some of them only through
+  // the periodic image, and the coincident pair (whose term is zero, not NaN).
+  EXPECT_GT(inside, 100U);
+  EXPECT_EQ(coincident, 1U);
+  if (box.periodic(0)) {
+    EXPECT_GT(across, 20U);
+  }
+}
+
+TEST(PairLanes, EqualThePortablePairTermInAPeriodicBox) {
+  expect_lanes_equal_pair_terms(Box({1.8, 1.8, 1.8}, {true, true, true}));
+}
+
+TEST(PairLanes, EqualThePortablePairTermBetweenWalls) {
+  expect_lanes_equal_pair_terms(Box({1.8, 1.8, 1.8}, {true, true, false}));
+}
+
+#else
+TEST(PairLanes, NeedAvx512) {
+  GTEST_SKIP() << "built without AVX-512: the force pass takes the portable loop only";
+}
+#endif
+
+} // namespace
+} // namespace magsph
