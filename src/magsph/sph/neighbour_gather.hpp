@@ -66,6 +66,27 @@ inline Lanes3 gather_lanes(const Vec3* base, const std::uint32_t* idx) noexcept 
 inline __m256i load_indices(const std::uint32_t* idx) noexcept {
   return _mm256_loadu_si256(reinterpret_cast<const __m256i*>(idx));
 }
+
+/// {a - base[idx[k]]} componentwise for k = 0..7 (a block of gather_differences).
+inline Lanes3 difference_lanes(const Vec3 a, const Vec3* base, const std::uint32_t* idx) noexcept {
+  const Lanes3 b = gather_lanes(base, idx);
+  return {_mm512_sub_pd(_mm512_set1_pd(a.x), b.x), _mm512_sub_pd(_mm512_set1_pd(a.y), b.y),
+          _mm512_sub_pd(_mm512_set1_pd(a.z), b.z)};
+}
+
+/// The force pass's two pair sums for k = 0..7 (a block of gather_pair_sums).
+struct PairSumLanes {
+  __m512d sum_inv, sum_p;
+};
+inline PairSumLanes pair_sum_lanes(const double inv_di2, const double p_over_di2,
+                                   const std::uint32_t* idx, const double* p,
+                                   const double* inv_d2) noexcept {
+  const __m256i j8 = load_indices(idx);
+  const __m512d inv_j = _mm512_i32gather_pd(j8, inv_d2, 8);
+  const __m512d p_j = _mm512_i32gather_pd(j8, p, 8);
+  return {_mm512_add_pd(_mm512_set1_pd(inv_di2), inv_j),
+          _mm512_add_pd(_mm512_set1_pd(p_over_di2), _mm512_mul_pd(p_j, inv_j))};
+}
 #endif
 
 } // namespace detail
@@ -77,12 +98,9 @@ gather_differences(const Vec3 a, const std::uint32_t* __restrict idx, const std:
                    double* __restrict oz) noexcept {
   std::size_t k = 0;
 #if MAGSPH_LANE_GATHER
-  const __m512d ax = _mm512_set1_pd(a.x), ay = _mm512_set1_pd(a.y), az = _mm512_set1_pd(a.z);
   for (; k + detail::kGatherLanes <= len; k += detail::kGatherLanes) {
-    const detail::Lanes3 b = detail::gather_lanes(base, idx + k);
-    _mm512_storeu_pd(ox + k, _mm512_sub_pd(ax, b.x));
-    _mm512_storeu_pd(oy + k, _mm512_sub_pd(ay, b.y));
-    _mm512_storeu_pd(oz + k, _mm512_sub_pd(az, b.z));
+    const detail::Lanes3 o = detail::difference_lanes(a, base, idx + k);
+    _mm512_storeu_pd(ox + k, o.x), _mm512_storeu_pd(oy + k, o.y), _mm512_storeu_pd(oz + k, o.z);
   }
 #endif
   for (; k < len; ++k) {
@@ -113,13 +131,9 @@ gather_pair_sums(const double inv_di2, const double p_over_di2, const std::uint3
                  double* __restrict sum_inv, double* __restrict sum_p) noexcept {
   std::size_t k = 0;
 #if MAGSPH_LANE_GATHER
-  const __m512d inv_i = _mm512_set1_pd(inv_di2), p_i = _mm512_set1_pd(p_over_di2);
   for (; k + detail::kGatherLanes <= len; k += detail::kGatherLanes) {
-    const __m256i j8 = detail::load_indices(idx + k);
-    const __m512d inv_j = _mm512_i32gather_pd(j8, inv_d2, 8);
-    const __m512d p_j = _mm512_i32gather_pd(j8, p, 8);
-    _mm512_storeu_pd(sum_inv + k, _mm512_add_pd(inv_i, inv_j));
-    _mm512_storeu_pd(sum_p + k, _mm512_add_pd(p_i, _mm512_mul_pd(p_j, inv_j)));
+    const detail::PairSumLanes o = detail::pair_sum_lanes(inv_di2, p_over_di2, idx + k, p, inv_d2);
+    _mm512_storeu_pd(sum_inv + k, o.sum_inv), _mm512_storeu_pd(sum_p + k, o.sum_p);
   }
 #endif
   for (; k < len; ++k) {

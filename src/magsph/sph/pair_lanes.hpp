@@ -56,10 +56,9 @@ inline __m512d min_image(__m512d d, __m512d length, __m512d inv_length) noexcept
 /// x_i - x_j for the eight j, minimum image.
 inline Lanes3 separations(const PairLaneConstants& c, const Vec3 xi, const Vec3* x,
                           const std::uint32_t* idx) noexcept {
-  const Lanes3 b = gather_lanes(x, idx);
-  return {min_image(sub(broadcast(xi.x), b.x), c.length_x, c.inv_length_x),
-          min_image(sub(broadcast(xi.y), b.y), c.length_y, c.inv_length_y),
-          min_image(sub(broadcast(xi.z), b.z), c.length_z, c.inv_length_z)};
+  const Lanes3 d = difference_lanes(xi, x, idx);
+  return {min_image(d.x, c.length_x, c.inv_length_x), min_image(d.y, c.length_y, c.inv_length_y),
+          min_image(d.z, c.length_z, c.inv_length_z)};
 }
 
 /// (a.x b.x + a.y b.y) + a.z b.z (dot in vec3.hpp).
@@ -83,20 +82,15 @@ inline __m512d kernel_derivative(const PairLaneConstants& c, __m512d r) noexcept
 }
 
 /// fluid_pair_term<false> of i and each of its eight fluid neighbours idx[0..7];
-/// inv_di2 = 1/d_i^2, p_over_di2 = P_i/d_i^2 (the sums as gather_pair_sums forms them).
+/// inv_di2 = 1/d_i^2, p_over_di2 = P_i/d_i^2. The neighbour data come from the blocks of
+/// neighbour_gather.hpp, kept in registers.
 inline Lanes3 force_lanes(const PairLaneConstants& c, const Vec3 xi, const Vec3 vi,
                           const double inv_di2, const double p_over_di2, const Vec3* x,
                           const Vec3* v, const double* p, const double* inv_d2,
                           const std::uint32_t* idx) noexcept {
   const Lanes3 r = separations(c, xi, x, idx);
-  const Lanes3 vj = gather_lanes(v, idx);
-  const Lanes3 u{sub(broadcast(vi.x), vj.x), sub(broadcast(vi.y), vj.y),
-                 sub(broadcast(vi.z), vj.z)};
-  const __m256i j8 = load_indices(idx);
-  const __m512d inv_j = _mm512_i32gather_pd(j8, inv_d2, 8);
-  const __m512d p_j = _mm512_i32gather_pd(j8, p, 8);
-  const __m512d sum_inv = add(broadcast(inv_di2), inv_j);
-  const __m512d sum_p = add(broadcast(p_over_di2), mul(p_j, inv_j));
+  const Lanes3 u = difference_lanes(vi, v, idx);
+  const auto [sum_inv, sum_p] = pair_sum_lanes(inv_di2, p_over_di2, idx, p, inv_d2);
 
   const __m512d r2 = _mm512_max_pd(dot(r, r), c.r2_floor);
   const __m512d inv_r = _mm512_div_pd(broadcast(1.0), _mm512_sqrt_pd(r2));
