@@ -9,7 +9,8 @@
 /// force pass run as one branch-free (vectorised) loop.
 /// Storage: each entry is j - i in 16 bits; a neighbour 65536 or more slots away (rare once
 /// the particles are in Morton order) takes an escape 0 and the index in two more 16-bit
-/// words. About 2 bytes an entry instead of 4; decode_row() expands a row for the passes.
+/// words. About 2 bytes an entry instead of 4; decode_row() expands a row for the passes
+/// (row_decoder.hpp).
 
 #include <cstdint>
 #include <span>
@@ -18,6 +19,7 @@
 #include "magsph/core/box.hpp"
 #include "magsph/core/particle_store.hpp"
 #include "magsph/core/vec3.hpp"
+#include "magsph/neighbour/row_decoder.hpp"
 
 namespace magsph {
 
@@ -39,20 +41,8 @@ public:
   /// \p out, which holds at least max_row() entries: the fluid_count(i) fluid neighbours
   /// first, then the boundary ones. Returns the row's length.
   std::size_t decode_row(std::size_t i, std::uint32_t* out) const noexcept {
-    const std::uint16_t* u = index_.data() + offset_[i];
-    const std::uint16_t* const end = index_.data() + offset_[i + 1];
-    std::size_t m = 0;
-    const auto base = static_cast<std::uint32_t>(i);
-    while (u != end) {
-      const std::uint16_t delta = *u++;
-      if (delta != 0) {
-        out[m++] = base + delta;
-      } else { // escape: the index in two words, high first
-        out[m++] = static_cast<std::uint32_t>(u[0]) << 16 | u[1];
-        u += 2;
-      }
-    }
-    return m;
+    return decode_row_words(index_.data() + offset_[i], index_.data() + offset_[i + 1],
+                            static_cast<std::uint32_t>(i), out);
   }
   /// Row i decoded into a new vector (tests, diagnostics; the passes use decode_row).
   std::vector<std::uint32_t> row(std::size_t i) const;

@@ -1,0 +1,58 @@
+#pragma once
+/// \file row_decoder.hpp
+/// Expands one row of the neighbour list's 16-bit encoding (VerletList) into 32-bit indices.
+/// Each word w != 0 is the neighbour base + w; a word 0 is an escape followed by the index in
+/// two words, high first. Rows are decoded twice a step (density and force passes), so the
+/// common case, sixteen words without an escape, is one widening add of sixteen lanes, and so
+/// are the row's last fifteen words or fewer when they hold none; a block that holds an escape
+/// goes one entry at a time up to and past it.
+
+#include <cstddef>
+#include <cstdint>
+
+namespace magsph {
+
+/// Decodes the words [\p u, \p end) of a row whose particle is \p base into \p out (room for
+/// one entry a word). Returns the number of entries written.
+inline std::size_t decode_row_words(const std::uint16_t* u, const std::uint16_t* const end,
+                                    const std::uint32_t base, std::uint32_t* out) noexcept {
+  constexpr std::ptrdiff_t kBlock = 16;
+  std::size_t m = 0;
+  auto one_entry = [&] {
+    const std::uint16_t delta = *u++;
+    if (delta != 0) {
+      out[m++] = base + delta;
+    } else {
+      out[m++] = static_cast<std::uint32_t>(u[0]) << 16 | u[1];
+      u += 2;
+    }
+  };
+  while (end - u >= kBlock) {
+    std::uint16_t smallest = 0xffff; // a min reduction, which vectorises (a flag does not)
+    for (std::ptrdiff_t k = 0; k < kBlock; ++k)
+      smallest = u[k] < smallest ? u[k] : smallest;
+    if (smallest == 0) { // up to and past the escape, then blocks again
+      one_entry();
+      continue;
+    }
+    for (std::ptrdiff_t k = 0; k < kBlock; ++k)
+      out[m + static_cast<std::size_t>(k)] = base + u[k];
+    m += kBlock;
+    u += kBlock;
+  }
+  // The row's last words: one pass again when they hold no escape.
+  const std::ptrdiff_t rest = end - u;
+  std::uint16_t smallest = 0xffff;
+  for (std::ptrdiff_t k = 0; k < rest; ++k)
+    smallest = u[k] < smallest ? u[k] : smallest;
+  if (smallest != 0) {
+    for (std::ptrdiff_t k = 0; k < rest; ++k)
+      out[m + static_cast<std::size_t>(k)] = base + u[k];
+    return m + static_cast<std::size_t>(rest);
+  }
+  while (u != end)
+    one_entry();
+  return m;
+}
+
+} // namespace magsph
