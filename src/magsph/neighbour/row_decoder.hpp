@@ -18,6 +18,19 @@ inline std::size_t decode_row_words(const std::uint16_t* u, const std::uint16_t*
                                     const std::uint32_t base, std::uint32_t* out) noexcept {
   constexpr std::ptrdiff_t kBlock = 16;
   std::size_t m = 0;
+  // Whether the next n words hold no escape: a min reduction, which vectorises (a flag does not).
+  auto no_escape = [&](std::ptrdiff_t n) {
+    std::uint16_t smallest = 0xffff;
+    for (std::ptrdiff_t k = 0; k < n; ++k)
+      smallest = u[k] < smallest ? u[k] : smallest;
+    return smallest != 0;
+  };
+  auto widen = [&](std::ptrdiff_t n) { // n entries without an escape in one pass
+    for (std::ptrdiff_t k = 0; k < n; ++k)
+      out[m + static_cast<std::size_t>(k)] = base + u[k];
+    m += static_cast<std::size_t>(n);
+    u += n;
+  };
   auto one_entry = [&] {
     const std::uint16_t delta = *u++;
     if (delta != 0) {
@@ -28,28 +41,14 @@ inline std::size_t decode_row_words(const std::uint16_t* u, const std::uint16_t*
     }
   };
   while (end - u >= kBlock) {
-    std::uint16_t smallest = 0xffff; // a min reduction, which vectorises (a flag does not)
-    for (std::ptrdiff_t k = 0; k < kBlock; ++k)
-      smallest = u[k] < smallest ? u[k] : smallest;
-    if (smallest == 0) { // up to and past the escape, then blocks again
+    if (no_escape(kBlock))
+      widen(kBlock);
+    else // up to and past the escape, then blocks again
       one_entry();
-      continue;
-    }
-    for (std::ptrdiff_t k = 0; k < kBlock; ++k)
-      out[m + static_cast<std::size_t>(k)] = base + u[k];
-    m += kBlock;
-    u += kBlock;
   }
   // The row's last words: one pass again when they hold no escape.
-  const std::ptrdiff_t rest = end - u;
-  std::uint16_t smallest = 0xffff;
-  for (std::ptrdiff_t k = 0; k < rest; ++k)
-    smallest = u[k] < smallest ? u[k] : smallest;
-  if (smallest != 0) {
-    for (std::ptrdiff_t k = 0; k < rest; ++k)
-      out[m + static_cast<std::size_t>(k)] = base + u[k];
-    return m + static_cast<std::size_t>(rest);
-  }
+  if (no_escape(end - u))
+    widen(end - u);
   while (u != end)
     one_entry();
   return m;
