@@ -5,7 +5,7 @@
 ///   BM_WallCellStep    one full time step;
 ///   BM_PlaneStress     plane_stress() over 16 planes, one sample of stress_planes.csv;
 ///   BM_WallCellStepShifting  the step with particle shifting (fluid.shifting = 0.1), whose
-///                      concentration-gradient pass runs every step.
+///                      force pass also gives the concentration gradient every step.
 /// A run samples every output.every steps: the overhead is the ratio of the two over that.
 /// items_per_second is particles per second.
 

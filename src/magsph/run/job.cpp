@@ -147,7 +147,9 @@ JobResult run_job(const JobOptions& o) {
   opts.terminal = o.terminal;
   opts.stop = o.stop;
   opts.stop_at_step = o.stop_at_step;
+  const std::int64_t builds0 = sim.neighbours().builds();
   result.summary = run(sim, samplers, opts);
+  const std::int64_t builds = sim.neighbours().builds() - builds0;
   result.step = sim.step_index();
   result.interrupted = result.summary.interrupted;
   write_checkpoint(sim, dir.string(), config_text); // resumable, or extensible with --set
@@ -157,11 +159,11 @@ JobResult run_job(const JobOptions& o) {
   record.summary = &result.summary;
   write_text(dir / "run.toml", record.text());
   if (o.log)
-    *o.log << fmt::format("{} at step {} after {} steps in {} ({:.3g} particle-steps/s); output "
-                          "in {}\n",
+    *o.log << fmt::format("{} at step {} after {} steps in {} ({:.3g} particle-steps/s, "
+                          "neighbour list rebuilt {} times); output in {}\n",
                           record.status, result.step, result.summary.steps,
                           format_duration(result.summary.wall_seconds),
-                          result.summary.particle_steps_per_second, dir.string());
+                          result.summary.particle_steps_per_second, builds, dir.string());
   return result;
 }
 

@@ -35,13 +35,21 @@ Simulation::Simulation(const SimulationParams& params, InitialState state)
     x = box_.wrap(x);
   bodies_.place(store_, surfaces_, box_);
   scratch_.resize(resolve_threads(params_.threads), store_.size());
+  if (params_.fluid.shifting > 0.0) {
+    shift_.resize(store_.size());
+    shift_scratch_.resize(scratch_.threads(), store_.size());
+  }
   list_.build(store_.x, scratch_.threads(), store_.kind);
   compute_forces(time_);
 }
 
 void Simulation::compute_forces(double t) {
   fluid_.compute_density(list_, store_, scratch_);
-  fluid_.compute_forces(list_, surfaces_, store_, scratch_);
+  // With shifting, grad C comes out of the same pass, from the positions and densities that
+  // shift_fluid() moves the fluid by at the end of the step (nothing moves them in between).
+  const SphFluid::ConcentrationOutput gradient{shift_, &shift_scratch_};
+  fluid_.compute_forces(list_, surfaces_, store_, scratch_,
+                        params_.fluid.shifting > 0.0 ? &gradient : nullptr);
   const Vec3 g = params_.flow.body_force;
   if (norm2(g) > 0.0) {
     const std::size_t n = store_.size();
@@ -120,8 +128,6 @@ void Simulation::shift_fluid() {
   // The particles keep their velocities, so momentum is exactly conserved (docs/MODEL.md, "Particle
   // shifting").
   const std::size_t n = store_.size();
-  shift_.resize(n);
-  fluid_.concentration_gradient(list_, store_, scratch_, shift_);
   const double factor = -params_.fluid.shifting * derived_.h * derived_.h;
   Vec3* x = store_.x.data();
   const Vec3* g = shift_.data();
@@ -215,7 +221,8 @@ void Simulation::restore(const DynamicState& s) {
 }
 
 std::size_t Simulation::bytes() const noexcept {
-  return store_.bytes() + list_.bytes() + scratch_.bytes() + shift_.capacity() * sizeof(Vec3);
+  return store_.bytes() + list_.bytes() + scratch_.bytes() + shift_.capacity() * sizeof(Vec3) +
+         shift_scratch_.bytes();
 }
 
 } // namespace magsph

@@ -95,7 +95,8 @@ private:
   void compute_forces(double t);
   /// Lubrication over dt on the bodies' velocities (the caller places their particles).
   void lubricate(double dt);
-  /// Particle shifting (fluid.shifting > 0): every fluid particle moves by -A h^2 grad C_i.
+  /// Particle shifting (fluid.shifting > 0): every fluid particle moves by -A h^2 grad C_i,
+  /// grad C from this step's force pass.
   void shift_fluid();
   /// Moves the particle in slot order[s] to slot s, in the store and the bodies.
   void apply_order(std::span<const std::uint32_t> order);
@@ -111,7 +112,8 @@ private:
   SphFluid fluid_;
   VerletList list_;
   ThreadScratch scratch_;
-  std::vector<Vec3> shift_; ///< grad C, then the shift (sized only with shifting on)
+  std::vector<Vec3> shift_;     ///< grad C of the force pass (sized only with shifting on)
+  ThreadScratch shift_scratch_; ///< its helper-thread arrays (sized only with shifting on)
   double dt_ = 0.0;
   double time_ = 0.0;
   std::int64_t step_ = 0;

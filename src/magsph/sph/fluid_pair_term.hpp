@@ -5,7 +5,8 @@
 ///            - (P_i/d_i^2 + P_j/d_j^2) ] W'(r) r_ij / (r m),
 /// with the viscous part weighted by 1 + w K4(e_ij) when the isotropic term is on. One
 /// function for the force pass's portable loop and its AVX-512 lanes' tests
-/// (pair_lanes.hpp), so that both are held to the same operations in the same order.
+/// (pair_lanes.hpp), so that both are held to the same operations in the same order; the same
+/// for the pair term of the concentration gradient that particle shifting moves the fluid down.
 
 #include <algorithm>
 #include <cmath>
@@ -40,6 +41,23 @@ inline Vec3 fluid_pair_term(const FluidPairConstants& c, const Vec3 d, const Vec
     visc_term *= 1.0 + c.isotropy * cubic_harmonic(rij.x, rij.y, rij.z, inv_r * inv_r);
   const double scale = (visc_term - sum_p) * wp * inv_r * c.inv_m;
   return rij * scale;
+}
+
+/// The concentration gradient's pair term (docs/MODEL.md, "Particle shifting") for
+/// d = x_i - x_j before the minimum image: to_i = W'(r) r_ij / (r d_j), what j adds to
+/// grad C_i, and to_j = W'(r) r_ij / (r d_i), what i takes from grad C_j. Zero beyond the
+/// cut-off and for a coincident pair.
+struct ConcentrationPair {
+  Vec3 to_i, to_j;
+};
+inline ConcentrationPair concentration_pair_term(const FluidPairConstants& c, const Vec3 d,
+                                                 const double inv_dj,
+                                                 const double inv_di) noexcept {
+  const Vec3 rij = c.box.min_image(d);
+  const double r2 = std::max(norm2(rij), c.r2_floor);
+  const double inv_r = 1.0 / std::sqrt(r2);
+  const double scale = c.kernel.derivative(r2 * inv_r) * inv_r;
+  return {rij * (scale * inv_dj), rij * (scale * inv_di)};
 }
 
 } // namespace magsph

@@ -1,11 +1,12 @@
 #pragma once
 /// \file pair_lanes.hpp
-/// The force pass's eq. (1) pair term for one block of eight listed fluid neighbours, from
-/// the gather to the result in AVX-512 registers, without the unit-stride buffers the portable
-/// loop goes through (docs/PERFORMANCE.md, "Where the time goes"). Every lane runs the IEEE
-/// operations of fluid_pair_term (fluid_pair_term.hpp) in the same order, without fused
-/// multiply-adds (the including file is compiled with -ffp-contract=off), so a block gives bit
-/// for bit what the portable loop gives and the pass's result does not depend on which path a
+/// The force pass's eq. (1) pair term, and the concentration gradient's pair term that particle
+/// shifting adds to it, for one block of eight listed fluid neighbours, from the gather to the
+/// result in AVX-512 registers, without the unit-stride buffers the portable loop goes through
+/// (docs/PERFORMANCE.md, "Where the time goes"). Every lane runs the IEEE operations of
+/// fluid_pair_term and concentration_pair_term (fluid_pair_term.hpp) in the same order, without
+/// fused multiply-adds (the including file is compiled with -ffp-contract=off), so a block gives
+/// bit for bit what the portable loop gives and the pass's result does not depend on which path a
 /// pair takes (PairLanes.* compare every lane). The literal viscous term only: the isotropic
 /// one takes the portable loop.
 
@@ -81,23 +82,72 @@ inline __m512d kernel_derivative(const PairLaneConstants& c, __m512d r) noexcept
              add(sub(pow4(a), mul(broadcast(6.0), pow4(b))), mul(broadcast(15.0), pow4(e))));
 }
 
+/// What both pair terms need of the eight pairs of i and idx[0..7], from r = r_ij (minimum
+/// image): 1/r (r^2 floored) and W'(r), as fluid_pair_term and concentration_pair_term take
+/// them.
+struct PairGeometryLanes {
+  Lanes3 r;
+  __m512d inv_r, wp;
+};
+inline PairGeometryLanes pair_geometry(const PairLaneConstants& c, const Lanes3& r) noexcept {
+  const __m512d r2 = _mm512_max_pd(dot(r, r), c.r2_floor);
+  const __m512d inv_r = _mm512_div_pd(broadcast(1.0), _mm512_sqrt_pd(r2));
+  return {r, inv_r, kernel_derivative(c, mul(r2, inv_r))};
+}
+
+/// fluid_pair_term<false> of the eight pairs from their geometry, u = v_i - v_j and the two
+/// pair sums.
+inline Lanes3 force_terms(const PairLaneConstants& c, const PairGeometryLanes& g, const Lanes3& u,
+                          const PairSumLanes& sums) noexcept {
+  const Lanes3& r = g.r;
+  const __m512d visc_term = mul(mul(mul(mul(c.visc, sums.sum_inv), dot(r, u)), g.inv_r), g.inv_r);
+  const __m512d scale = mul(mul(mul(sub(visc_term, sums.sum_p), g.wp), g.inv_r), c.inv_m);
+  return {mul(r.x, scale), mul(r.y, scale), mul(r.z, scale)};
+}
+
 /// fluid_pair_term<false> of i and each of its eight fluid neighbours idx[0..7];
 /// inv_di2 = 1/d_i^2, p_over_di2 = P_i/d_i^2. The neighbour data come from the blocks of
-/// neighbour_gather.hpp, kept in registers.
+/// neighbour_gather.hpp, kept in registers, all gathered before the arithmetic.
 inline Lanes3 force_lanes(const PairLaneConstants& c, const Vec3 xi, const Vec3 vi,
                           const double inv_di2, const double p_over_di2, const Vec3* x,
                           const Vec3* v, const double* p, const double* inv_d2,
                           const std::uint32_t* idx) noexcept {
   const Lanes3 r = separations(c, xi, x, idx);
   const Lanes3 u = difference_lanes(vi, v, idx);
-  const auto [sum_inv, sum_p] = pair_sum_lanes(inv_di2, p_over_di2, idx, p, inv_d2);
+  const PairSumLanes sums = pair_sum_lanes(inv_di2, p_over_di2, idx, p, inv_d2);
+  return force_terms(c, pair_geometry(c, r), u, sums);
+}
 
-  const __m512d r2 = _mm512_max_pd(dot(r, r), c.r2_floor);
-  const __m512d inv_r = _mm512_div_pd(broadcast(1.0), _mm512_sqrt_pd(r2));
-  const __m512d wp = kernel_derivative(c, mul(r2, inv_r));
-  const __m512d visc_term = mul(mul(mul(mul(c.visc, sum_inv), dot(r, u)), inv_r), inv_r);
-  const __m512d scale = mul(mul(mul(sub(visc_term, sum_p), wp), inv_r), c.inv_m);
-  return {mul(r.x, scale), mul(r.y, scale), mul(r.z, scale)};
+/// concentration_pair_term of i and its eight neighbours idx[0..7], given their geometry;
+/// inv_di = 1/d_i, inv_d the neighbours' 1/d.
+struct ConcentrationLanes {
+  Lanes3 to_i, to_j;
+};
+inline ConcentrationLanes concentration_lanes(const PairGeometryLanes& g, const double inv_di,
+                                              const __m512d inv_dj) noexcept {
+  const __m512d scale = mul(g.wp, g.inv_r);
+  const __m512d a = mul(scale, inv_dj), b = mul(scale, broadcast(inv_di));
+  return {{mul(g.r.x, a), mul(g.r.y, a), mul(g.r.z, a)},
+          {mul(g.r.x, b), mul(g.r.y, b), mul(g.r.z, b)}};
+}
+
+/// force_lanes and concentration_lanes of the same eight pairs, from one gather and one
+/// geometry; inv_di = 1/d_i, inv_d the neighbours' 1/d.
+struct ForceAndConcentrationLanes {
+  Lanes3 force;
+  ConcentrationLanes concentration;
+};
+inline ForceAndConcentrationLanes
+force_and_concentration_lanes(const PairLaneConstants& c, const Vec3 xi, const Vec3 vi,
+                              const double inv_di2, const double p_over_di2, const double inv_di,
+                              const Vec3* x, const Vec3* v, const double* p, const double* inv_d2,
+                              const double* inv_d, const std::uint32_t* idx) noexcept {
+  const Lanes3 r = separations(c, xi, x, idx);
+  const Lanes3 u = difference_lanes(vi, v, idx);
+  const PairSumLanes sums = pair_sum_lanes(inv_di2, p_over_di2, idx, p, inv_d2);
+  const __m512d inv_dj = _mm512_i32gather_pd(load_indices(idx), inv_d, 8);
+  const PairGeometryLanes g = pair_geometry(c, r);
+  return {force_terms(c, g, u, sums), concentration_lanes(g, inv_di, inv_dj)};
 }
 
 } // namespace magsph::detail

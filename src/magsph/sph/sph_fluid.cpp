@@ -62,65 +62,60 @@ double density_row(const Box box, const QuinticKernel kernel, const Vec3 xi,
   return di;
 }
 
-/// sum_j W'(r_ij) e_ij / d_j over row i, the concentration gradient's pairs; each pair's
-/// opposite, -W'(r_ij) e_ij / d_i, is added to out[j]. Branch-free like density_row.
-Vec3 gradient_row(const Box box, const QuinticKernel kernel, const Vec3 xi, const double inv_di,
-                  std::span<const std::uint32_t> row, const Vec3* __restrict x,
-                  const double* __restrict inv_d, Vec3* __restrict out) {
-  const std::uint32_t* idx = row.data();
-  const std::size_t m = row.size();
-  const double r2_floor = 1e-30 * kernel.cutoff() * kernel.cutoff();
-  double gx = 0.0, gy = 0.0, gz = 0.0;
-  for (std::size_t k0 = 0; k0 < m; k0 += kChunk) {
-    const std::size_t len = std::min(kChunk, m - k0);
-    alignas(64) double dx[kChunk], dy[kChunk], dz[kChunk], inv_dj[kChunk];
-    gather_differences(xi, idx + k0, len, x, dx, dy, dz);
-    gather_values(idx + k0, len, inv_d, inv_dj);
-    double ix[kChunk], iy[kChunk], iz[kChunk], jx[kChunk], jy[kChunk], jz[kChunk];
-#pragma omp simd
-    for (std::size_t k = 0; k < len; ++k) {
-      const Vec3 rij = box.min_image({dx[k], dy[k], dz[k]});
-      const double r2 = std::max(norm2(rij), r2_floor);
-      const double inv_r = 1.0 / std::sqrt(r2);
-      const double scale = kernel.derivative(r2 * inv_r) * inv_r;
-      const double to_i = scale * inv_dj[k], to_j = scale * inv_di;
-      ix[k] = rij.x * to_i, iy[k] = rij.y * to_i, iz[k] = rij.z * to_i;
-      jx[k] = rij.x * to_j, jy[k] = rij.y * to_j, jz[k] = rij.z * to_j;
-    }
-    for (std::size_t k = 0; k < len; ++k) {
-      gx += ix[k], gy += iy[k], gz += iz[k];
-      Vec3& o = out[idx[k0 + k]];
-      o.x -= jx[k], o.y -= jy[k], o.z -= jz[k];
-    }
-  }
-  return {gx, gy, gz};
-}
+/// The sums a fluid row returns: the acceleration of i from its fluid neighbours and, when
+/// asked for, their part of grad C_i.
+struct RowSums {
+  Vec3 force, gradient;
+};
+
+/// Where a row puts the concentration gradient's opposite pairs, -to_j into out[j] (the
+/// Gradient row kernels only): 1/d of every particle, 1/d_i and the output.
+struct GradientRow {
+  const double* inv_d = nullptr;
+  double inv_di = 0.0;
+  Vec3* out = nullptr;
+};
 
 /// The eq. (1) acceleration of fluid particle i from the fluid particles of its row; each
 /// pair's opposite is subtracted from out[j]. Isotropic: the viscous term weighted by
-/// 1 + w K4(e_ij).
-template <bool Isotropic>
-Vec3 fluid_row(const FluidPairConstants c, std::size_t i, std::span<const std::uint32_t> row,
-               const Vec3* __restrict x, const Vec3* __restrict v, const double* __restrict p,
-               const double* __restrict inv_d2, Vec3* __restrict out) {
+/// 1 + w K4(e_ij). Gradient: also sum_j W'(r_ij) e_ij / d_j over the row, each pair's
+/// opposite -W'(r_ij) e_ij / d_i going to grad.out[j], from the same pair geometry.
+template <bool Isotropic, bool Gradient>
+RowSums fluid_row(const FluidPairConstants c, std::size_t i, std::span<const std::uint32_t> row,
+                  const Vec3* __restrict x, const Vec3* __restrict v, const double* __restrict p,
+                  const double* __restrict inv_d2, Vec3* __restrict out, const GradientRow grad) {
   const Vec3 xi = x[i], vi = v[i];
   const double inv_di2 = inv_d2[i];
   const double pi = p[i] * inv_di2;
   const std::uint32_t* idx = row.data();
   const std::size_t m = row.size();
-  double fx = 0.0, fy = 0.0, fz = 0.0;
+  double fx = 0.0, fy = 0.0, fz = 0.0, cx = 0.0, cy = 0.0, cz = 0.0;
 #if MAGSPH_LANE_GATHER
   const detail::PairLaneConstants lanes(c);
 #endif
   for (std::size_t k0 = 0; k0 < m; k0 += kChunk) {
     const std::size_t len = std::min(kChunk, m - k0);
     alignas(64) double gx[kChunk], gy[kChunk], gz[kChunk];
+    // The concentration gradient's pair terms, to i and to j (unused without Gradient).
+    alignas(64) double ix[Gradient ? kChunk : 1], iy[Gradient ? kChunk : 1],
+        iz[Gradient ? kChunk : 1], jx[Gradient ? kChunk : 1], jy[Gradient ? kChunk : 1],
+        jz[Gradient ? kChunk : 1];
     std::size_t done = 0; // pairs computed in registers (pair_lanes.hpp)
 #if MAGSPH_LANE_GATHER
     if constexpr (!Isotropic)
       for (; done + detail::kGatherLanes <= len; done += detail::kGatherLanes) {
-        const detail::Lanes3 g =
-            detail::force_lanes(lanes, xi, vi, inv_di2, pi, x, v, p, inv_d2, idx + k0 + done);
+        const std::uint32_t* block = idx + k0 + done;
+        detail::Lanes3 g;
+        if constexpr (Gradient) {
+          const auto [force, q] = detail::force_and_concentration_lanes(
+              lanes, xi, vi, inv_di2, pi, grad.inv_di, x, v, p, inv_d2, grad.inv_d, block);
+          g = force;
+          _mm512_store_pd(ix + done, q.to_i.x), _mm512_store_pd(iy + done, q.to_i.y);
+          _mm512_store_pd(iz + done, q.to_i.z), _mm512_store_pd(jx + done, q.to_j.x);
+          _mm512_store_pd(jy + done, q.to_j.y), _mm512_store_pd(jz + done, q.to_j.z);
+        } else {
+          g = detail::force_lanes(lanes, xi, vi, inv_di2, pi, x, v, p, inv_d2, block);
+        }
         _mm512_store_pd(gx + done, g.x), _mm512_store_pd(gy + done, g.y);
         _mm512_store_pd(gz + done, g.z);
       }
@@ -129,23 +124,37 @@ Vec3 fluid_row(const FluidPairConstants c, std::size_t i, std::span<const std::u
     const std::uint32_t* rest_idx = idx + k0 + done;
     // The other neighbours' data in unit-stride blocks (neighbour_gather.hpp).
     alignas(64) double dx[kChunk], dy[kChunk], dz[kChunk], ux[kChunk], uy[kChunk], uz[kChunk],
-        sum_inv[kChunk], sum_p[kChunk];
+        sum_inv[kChunk], sum_p[kChunk], inv_dj[Gradient ? kChunk : 1];
     gather_differences(xi, rest_idx, rest, x, dx, dy, dz);
     gather_differences(vi, rest_idx, rest, v, ux, uy, uz);
     gather_pair_sums(inv_di2, pi, rest_idx, rest, p, inv_d2, sum_inv, sum_p);
+    if constexpr (Gradient)
+      gather_values(rest_idx, rest, grad.inv_d, inv_dj);
 #pragma omp simd
     for (std::size_t k = 0; k < rest; ++k) {
+      // (The separation is built in each call: a named Vec3 here stops GCC vectorising.)
       const Vec3 g = fluid_pair_term<Isotropic>(c, {dx[k], dy[k], dz[k]}, {ux[k], uy[k], uz[k]},
                                                 sum_inv[k], sum_p[k]);
       gx[done + k] = g.x, gy[done + k] = g.y, gz[done + k] = g.z;
+      if constexpr (Gradient) {
+        const ConcentrationPair q =
+            concentration_pair_term(c, {dx[k], dy[k], dz[k]}, inv_dj[k], grad.inv_di);
+        ix[done + k] = q.to_i.x, iy[done + k] = q.to_i.y, iz[done + k] = q.to_i.z;
+        jx[done + k] = q.to_j.x, jy[done + k] = q.to_j.y, jz[done + k] = q.to_j.z;
+      }
     }
     for (std::size_t k = 0; k < len; ++k) {
       fx += gx[k], fy += gy[k], fz += gz[k];
       Vec3& o = out[idx[k0 + k]];
       o.x -= gx[k], o.y -= gy[k], o.z -= gz[k];
+      if constexpr (Gradient) {
+        cx += ix[k], cy += iy[k], cz += iz[k];
+        Vec3& q = grad.out[idx[k0 + k]];
+        q.x -= jx[k], q.y -= jy[k], q.z -= jz[k];
+      }
     }
   }
-  return {fx, fy, fz};
+  return {{fx, fy, fz}, {cx, cy, cz}};
 }
 
 } // namespace
@@ -197,7 +206,8 @@ PairForce SphFluid::fluid_pair_force(const ParticleStore& s, std::size_t i,
 }
 
 void SphFluid::compute_forces(const VerletList& list, std::span<const BodyGeometry> surfaces,
-                              ParticleStore& s, ThreadScratch& scratch) const {
+                              ParticleStore& s, ThreadScratch& scratch,
+                              const ConcentrationOutput* gradient) const {
   const std::size_t n = s.size();
   const Vec3* x = s.x.data();
   const Vec3* v = s.v.data();
@@ -220,9 +230,27 @@ void SphFluid::compute_forces(const VerletList& list, std::span<const BodyGeomet
     throw SetupError("SphFluid::compute_forces: the neighbour list was built without kinds");
   for (std::size_t i = 0; i < n; ++i)
     a[i] = Vec3{};
+  // The concentration gradient, when asked for, from the same pairs (boundary neighbours of a
+  // fluid particle included); boundary entries stay zero.
+  Vec3* grad_c = nullptr;
+  std::vector<double> inverse;
+  if (gradient) {
+    if (gradient->out.size() != n || gradient->scratch->threads() != scratch.threads())
+      throw SetupError("SphFluid::compute_forces: the gradient output has the wrong size");
+    grad_c = gradient->out.data();
+    inverse.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      grad_c[i] = Vec3{};
+      inverse[i] = 1.0 / s.d[i];
+    }
+  }
+  const double* inv_d = inverse.data();
   const double isotropy = params_.isotropy_weight;
-  const FluidPairConstants c{box_, kernel_, visc, inv_m, 1e-30 * rc2, isotropy};
-  const auto row_kernel = isotropy != 0.0 ? &fluid_row<true> : &fluid_row<false>;
+  const double r2_floor = 1e-30 * rc2;
+  const FluidPairConstants c{box_, kernel_, visc, inv_m, r2_floor, isotropy};
+  const auto row_kernel = isotropy != 0.0
+                              ? (grad_c ? &fluid_row<true, true> : &fluid_row<true, false>)
+                              : (grad_c ? &fluid_row<false, true> : &fluid_row<false, false>);
 
   // Velocity difference v_i - v_j, with the Morris artificial velocity on the boundary side:
   // d_j is measured behind the tangent plane at the surface point nearest the fluid particle.
@@ -246,7 +274,9 @@ void SphFluid::compute_forces(const VerletList& list, std::span<const BodyGeomet
 
 #pragma omp parallel num_threads(scratch.threads())
   {
-    Vec3* out = scratch.vector(omp_get_thread_num(), a);
+    const int t = omp_get_thread_num();
+    Vec3* out = scratch.vector(t, a);
+    Vec3* gout = grad_c ? gradient->scratch->vector(t, grad_c) : nullptr;
     std::vector<std::uint32_t> row(list.max_row());
 #pragma omp for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
@@ -255,7 +285,10 @@ void SphFluid::compute_forces(const VerletList& list, std::span<const BodyGeomet
       const double inv_di2 = inv_d2[i];
       const std::size_t m = list.decode_row(i, row.data());
       const std::size_t m_fluid = fluid_i ? list.fluid_count(i) : 0;
-      Vec3 fi = fluid_i ? row_kernel(c, i, {row.data(), m_fluid}, x, v, p, inv_d2, out) : Vec3{};
+      const GradientRow grad{inv_d, grad_c ? inv_d[i] : 0.0, gout};
+      const RowSums sums =
+          fluid_i ? row_kernel(c, i, {row.data(), m_fluid}, x, v, p, inv_d2, out, grad) : RowSums{};
+      Vec3 fi = sums.force, gi = sums.gradient;
       // Pairs with a boundary particle on either side: Morris no-slip, or the background
       // pressure between two bodies.
       for (std::size_t k = m_fluid; k < m; ++k) {
@@ -265,6 +298,10 @@ void SphFluid::compute_forces(const VerletList& list, std::span<const BodyGeomet
         if (r2 >= rc2 || r2 == 0.0)
           continue;
         const bool fluid_j = kind[j] == Kind::Fluid;
+        if (grad_c && fluid_j) { // a boundary particle's row: grad C_j's pair, as a fluid row's
+          const ConcentrationPair q = concentration_pair_term(c, xi - x[j], inv_d[j], inv_d[i]);
+          gout[j] -= q.to_j;
+        }
         if (!fluid_i && !fluid_j) {
           if (!between_bodies || surface[i] == surface[j])
             continue;
@@ -289,62 +326,16 @@ void SphFluid::compute_forces(const VerletList& list, std::span<const BodyGeomet
         const Vec3 f = rij * scale;
         fi += f;
         out[j] -= f;
+        if (grad_c && fluid_i) // j a boundary particle: grad C_i's pair only
+          gi += rij * (wp / r * inv_d[j]);
       }
       out[i] += fi;
+      if (grad_c && fluid_i)
+        gout[i] += gi;
     }
     reduce_into(scratch.vectors(), a, n);
-  }
-}
-
-void SphFluid::concentration_gradient(const VerletList& list, const ParticleStore& s,
-                                      ThreadScratch& scratch, std::span<Vec3> out) const {
-  const std::size_t n = s.size();
-  if (out.size() != n)
-    throw SetupError("SphFluid::concentration_gradient: the output has the wrong size");
-  if (!list.split_by_kind())
-    throw SetupError("SphFluid::concentration_gradient: the neighbour list was built without "
-                     "kinds");
-  const Vec3* x = s.x.data();
-  const Kind* kind = s.kind.data();
-  Vec3* result = out.data();
-  std::vector<double> inverse(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    result[i] = Vec3{};
-    inverse[i] = 1.0 / s.d[i];
-  }
-  const double* inv_d = inverse.data();
-  const double rc2 = kernel_.cutoff() * kernel_.cutoff();
-
-#pragma omp parallel num_threads(scratch.threads())
-  {
-    Vec3* g = scratch.vector(omp_get_thread_num(), result);
-    std::vector<std::uint32_t> row(list.max_row());
-#pragma omp for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
-      const Vec3 xi = x[i];
-      const bool fluid_i = kind[i] == Kind::Fluid;
-      const double inv_di = inv_d[i];
-      const std::size_t m = list.decode_row(i, row.data());
-      const std::size_t m_fluid = list.fluid_count(i);
-      // Fluid neighbours (listed first) in vector blocks; a boundary particle's row needs only
-      // these, a fluid particle's also its boundary neighbours.
-      Vec3 gi = gradient_row(box_, kernel_, xi, inv_di, {row.data(), m_fluid}, x, inv_d, g);
-      for (std::size_t k = m_fluid; fluid_i && k < m; ++k) {
-        const std::uint32_t j = row[k];
-        const Vec3 rij = box_.separation(xi, x[j]);
-        const double r2 = norm2(rij);
-        if (r2 >= rc2 || r2 == 0.0)
-          continue;
-        const double r = std::sqrt(r2);
-        gi += rij * (kernel_.derivative(r) / r * inv_d[j]);
-      }
-      g[i] += gi;
-    }
-    reduce_into(scratch.vectors(), result, n);
-#pragma omp for schedule(static)
-    for (std::size_t i = 0; i < n; ++i)
-      if (kind[i] != Kind::Fluid)
-        result[i] = Vec3{};
+    if (grad_c)
+      reduce_into(gradient->scratch->vectors(), grad_c, n);
   }
 }
 

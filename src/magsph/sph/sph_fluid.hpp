@@ -6,7 +6,8 @@
 ///                         + sum_j (D+2) eta0 (1/d_i^2 + 1/d_j^2) W'(r_ij)/r_ij (e_ij.v_ij) e_ij,
 /// eq. (1), with Morris no-slip velocities for fluid-boundary pairs. Boundary particles take
 /// part in the density sum and get their pressure from the same EOS; boundary-boundary pairs
-/// exert no force.
+/// exert no force. The force pass also gives, when asked, the concentration gradient that
+/// particle shifting needs, from the same pair geometry.
 
 #include <span>
 
@@ -50,25 +51,30 @@ public:
   /// Number density d and pressure p of every particle.
   void compute_density(const VerletList& list, ParticleStore& s, ThreadScratch& scratch) const;
 
+  /// Where compute_forces also writes the gradient of the particle concentration
+  /// C(x) = sum_j W(|x - x_j|)/d_j at every fluid particle, grad C_i = sum_j W'(r_ij) e_ij / d_j
+  /// over its fluid and boundary neighbours (e_ij = (x_i - x_j)/r_ij), from the number
+  /// densities of the last density pass [L^-1]: what particle shifting moves the fluid down
+  /// (docs/MODEL.md, "Particle shifting"). Zero on a complete lattice. \p out (size n) is
+  /// overwritten, its boundary entries left zero; \p scratch holds the helper threads' arrays,
+  /// for as many threads as the force pass's scratch.
+  struct ConcentrationOutput {
+    std::span<Vec3> out;
+    ThreadScratch* scratch = nullptr;
+  };
+
   /// Accelerations a = F/m from eq. (1) for every particle (boundary particles receive the
-  /// reaction forces, from which body forces are gathered). Overwrites s.a.
+  /// reaction forces, from which body forces are gathered). Overwrites s.a. With \p gradient,
+  /// also the concentration gradient, from the same pairs in the same pass.
   void compute_forces(const VerletList& list, std::span<const BodyGeometry> surfaces,
-                      ParticleStore& s, ThreadScratch& scratch) const;
+                      ParticleStore& s, ThreadScratch& scratch,
+                      const ConcentrationOutput* gradient = nullptr) const;
 
   /// The force on fluid particle i from fluid particle j, split into eq. (1)'s pressure and
   /// viscous terms, from the pressures and densities of the last density pass: the scalar
   /// form of what compute_forces adds for a fluid-fluid pair (zero beyond the cut-off), for
   /// diagnostics that need the two terms apart (diagnostics/stress_planes.hpp).
   PairForce fluid_pair_force(const ParticleStore& s, std::size_t i, std::size_t j) const noexcept;
-
-  /// The gradient of the particle concentration C(x) = sum_j W(|x - x_j|)/d_j at every fluid
-  /// particle, grad C_i = sum_j W'(r_ij) e_ij / d_j over its fluid and boundary neighbours
-  /// (e_ij = (x_i - x_j)/r_ij), from the number densities of the last density pass [L^-1]:
-  /// what particle shifting moves the fluid down (docs/MODEL.md, "Particle shifting"). Zero
-  /// on a complete lattice. Overwrites \p out (size n); entries of boundary particles are
-  /// left zero.
-  void concentration_gradient(const VerletList& list, const ParticleStore& s,
-                              ThreadScratch& scratch, std::span<Vec3> out) const;
 
   const QuinticKernel& kernel() const noexcept { return kernel_; }
   const EquationOfState& eos() const noexcept { return eos_; }

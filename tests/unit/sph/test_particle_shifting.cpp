@@ -28,16 +28,29 @@ SimulationParams box_of(BoxParams::Kind kind, double jitter) {
   return p;
 }
 
-/// grad C of every particle of \p sim from a fresh list, with \p threads threads.
-std::vector<Vec3> gradient(const Simulation& sim, int threads) {
-  const ParticleStore& s = sim.particles();
+/// The force pass on a copy of \p sim's particles from a fresh list, with \p threads
+/// threads: the accelerations, and grad C of every particle when \p with_gradient.
+struct ForcePass {
+  std::vector<Vec3> a, gradient;
+};
+ForcePass force_pass(const Simulation& sim, int threads, bool with_gradient) {
+  ParticleStore s = sim.particles();
   VerletList list(sim.box(), sim.derived().r_cut, 0.1 * sim.params().fluid.dx);
   list.build(s.x, threads, s.kind);
-  ThreadScratch scratch;
+  ThreadScratch scratch, gradient_scratch;
   scratch.resize(threads, s.size());
-  std::vector<Vec3> g(s.size());
-  sim.fluid().concentration_gradient(list, s, scratch, g);
-  return g;
+  gradient_scratch.resize(threads, s.size());
+  ForcePass out;
+  out.gradient.assign(s.size(), Vec3{1.0, 1.0, 1.0}); // overwritten, boundary entries too
+  const SphFluid::ConcentrationOutput g{out.gradient, &gradient_scratch};
+  sim.fluid().compute_forces(list, sim.surfaces(), s, scratch, with_gradient ? &g : nullptr);
+  out.a = s.a;
+  return out;
+}
+
+/// grad C of every particle of \p sim from a fresh list, with \p threads threads.
+std::vector<Vec3> gradient(const Simulation& sim, int threads) {
+  return force_pass(sim, threads, true).gradient;
 }
 
 /// C_i(y) = sum_{j != i} W(|y - x_j|) / d_j over every particle, brute force.
@@ -88,6 +101,23 @@ TEST(ConcentrationGradient, IsTheDerivativeOfTheConcentration) {
     }
     EXPECT_GT(checked, 20);
   }
+}
+
+TEST(ConcentrationGradient, LeavesTheForcePassAsItIs) {
+  // The gradient comes out of the force pass; asking for it changes no acceleration by a bit,
+  // between walls (fluid-boundary pairs) and in a periodic box, on 1 and 2 threads.
+  for (const auto kind : {BoxParams::Kind::Periodic, BoxParams::Kind::Walls})
+    for (const int threads : {1, 2}) {
+      const Simulation sim(box_of(kind, 0.2));
+      const ForcePass with = force_pass(sim, threads, true);
+      const ForcePass without = force_pass(sim, threads, false);
+      ASSERT_EQ(with.a.size(), without.a.size());
+      for (std::size_t i = 0; i < with.a.size(); ++i) {
+        ASSERT_EQ(with.a[i].x, without.a[i].x) << "particle " << i;
+        ASSERT_EQ(with.a[i].y, without.a[i].y) << "particle " << i;
+        ASSERT_EQ(with.a[i].z, without.a[i].z) << "particle " << i;
+      }
+    }
 }
 
 TEST(ConcentrationGradient, VanishesOnTheCompleteLattice) {
