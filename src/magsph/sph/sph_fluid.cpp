@@ -235,8 +235,11 @@ void SphFluid::compute_forces(const VerletList& list, std::span<const BodyGeomet
   Vec3* grad_c = nullptr;
   std::vector<double> inverse;
   if (gradient) {
-    if (gradient->out.size() != n || gradient->scratch->threads() != scratch.threads())
+    if (gradient->out.size() != n)
       throw SetupError("SphFluid::compute_forces: the gradient output has the wrong size");
+    if (!gradient->scratch || gradient->scratch->threads() != scratch.threads())
+      throw SetupError("SphFluid::compute_forces: the gradient's scratch is missing or sized "
+                       "for another thread count");
     grad_c = gradient->out.data();
     inverse.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
