@@ -90,6 +90,7 @@ RowSums fluid_row(const FluidPairConstants c, std::size_t i, std::span<const std
   const std::uint32_t* idx = row.data();
   const std::size_t m = row.size();
   double fx = 0.0, fy = 0.0, fz = 0.0, cx = 0.0, cy = 0.0, cz = 0.0;
+  constexpr std::size_t kGradient = Gradient ? kChunk : 1; // the gradient's block buffers
 #if MAGSPH_LANE_GATHER
   const detail::PairLaneConstants lanes(c);
 #endif
@@ -97,9 +98,8 @@ RowSums fluid_row(const FluidPairConstants c, std::size_t i, std::span<const std
     const std::size_t len = std::min(kChunk, m - k0);
     alignas(64) double gx[kChunk], gy[kChunk], gz[kChunk];
     // The concentration gradient's pair terms, to i and to j (unused without Gradient).
-    alignas(64) double ix[Gradient ? kChunk : 1], iy[Gradient ? kChunk : 1],
-        iz[Gradient ? kChunk : 1], jx[Gradient ? kChunk : 1], jy[Gradient ? kChunk : 1],
-        jz[Gradient ? kChunk : 1];
+    alignas(64) double ix[kGradient], iy[kGradient], iz[kGradient], jx[kGradient], jy[kGradient],
+        jz[kGradient];
     std::size_t done = 0; // pairs computed in registers (pair_lanes.hpp)
 #if MAGSPH_LANE_GATHER
     if constexpr (!Isotropic)
@@ -124,7 +124,7 @@ RowSums fluid_row(const FluidPairConstants c, std::size_t i, std::span<const std
     const std::uint32_t* rest_idx = idx + k0 + done;
     // The other neighbours' data in unit-stride blocks (neighbour_gather.hpp).
     alignas(64) double dx[kChunk], dy[kChunk], dz[kChunk], ux[kChunk], uy[kChunk], uz[kChunk],
-        sum_inv[kChunk], sum_p[kChunk], inv_dj[Gradient ? kChunk : 1];
+        sum_inv[kChunk], sum_p[kChunk], inv_dj[kGradient];
     gather_differences(xi, rest_idx, rest, x, dx, dy, dz);
     gather_differences(vi, rest_idx, rest, v, ux, uy, uz);
     gather_pair_sums(inv_di2, pi, rest_idx, rest, p, inv_d2, sum_inv, sum_p);
@@ -249,8 +249,7 @@ void SphFluid::compute_forces(const VerletList& list, std::span<const BodyGeomet
   }
   const double* inv_d = inverse.data();
   const double isotropy = params_.isotropy_weight;
-  const double r2_floor = 1e-30 * rc2;
-  const FluidPairConstants c{box_, kernel_, visc, inv_m, r2_floor, isotropy};
+  const FluidPairConstants c{box_, kernel_, visc, inv_m, 1e-30 * rc2, isotropy};
   const auto row_kernel = isotropy != 0.0
                               ? (grad_c ? &fluid_row<true, true> : &fluid_row<true, false>)
                               : (grad_c ? &fluid_row<false, true> : &fluid_row<false, false>);
