@@ -293,20 +293,23 @@ void SphFluid::compute_forces(const VerletList& list, std::span<const BodyGeomet
       Vec3 fi = sums.force, gi = sums.gradient;
       // Pairs with a boundary particle on either side: Morris no-slip, or the background
       // pressure between two bodies.
-      for (std::size_t k = m_fluid; k < m; ++k) {
+      // A boundary row's boundary neighbours (after its fluid ones) count only where they
+      // belong to another body; most are of the same wall or bead, skipped before any geometry.
+      const std::size_t m_end = fluid_i || between_bodies ? m : list.fluid_count(i);
+      for (std::size_t k = m_fluid; k < m_end; ++k) {
         const std::uint32_t j = row[k];
+        const bool fluid_j = kind[j] == Kind::Fluid;
+        if (!fluid_i && !fluid_j && surface[i] == surface[j])
+          continue;
         const Vec3 rij = box_.separation(xi, x[j]);
         const double r2 = norm2(rij);
         if (r2 >= rc2 || r2 == 0.0)
           continue;
-        const bool fluid_j = kind[j] == Kind::Fluid;
         if (grad_c && fluid_j) { // a boundary particle's row: grad C_j's pair, as a fluid row's
           const ConcentrationPair q = concentration_pair_term(c, xi - x[j], inv_d[j], inv_d[i]);
           gout[j] -= q.to_j;
         }
         if (!fluid_i && !fluid_j) {
-          if (!between_bodies || surface[i] == surface[j])
-            continue;
           const double r = std::sqrt(r2);
           const Vec3 f =
               rij * (-p_background * (inv_di2 + inv_d2[j]) * kernel_.derivative(r) / r * inv_m);
