@@ -4,6 +4,8 @@
 #include <omp.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <chrono>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
@@ -14,6 +16,7 @@
 #include "magsph/diagnostics/snapshot_sampler.hpp"
 #include "magsph/io/checkpoint.hpp"
 #include "magsph/run/report.hpp"
+#include "magsph/run/run_record.hpp"
 #include "magsph/version.hpp"
 
 namespace magsph {
@@ -51,6 +54,10 @@ struct Record {
   std::string config, start, end, status, resumed;
   int threads = 0;
   const RunSummary* summary = nullptr;
+  // The wall time of the earlier invocations in this directory and their number with this one.
+  double earlier_wall_seconds = 0.0;
+  int invocations = 1;
+  std::chrono::steady_clock::time_point began = std::chrono::steady_clock::now();
 
   std::string text() const {
     std::string r = fmt::format(
@@ -62,6 +69,10 @@ struct Record {
     if (!end.empty())
       r += fmt::format("end = \"{}\"\n", end);
     r += fmt::format("status = \"{}\"\n", status);
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
+    r += fmt::format("invocations = {}\nwall_seconds_total = {:.3f}\n", invocations,
+                     earlier_wall_seconds + elapsed);
     if (summary)
       r += fmt::format("steps = {}\nwall_seconds = {:.3f}\nparticle_steps_per_second = {:.4g}\n",
                        summary->steps, summary->wall_seconds, summary->particle_steps_per_second);
@@ -110,6 +121,11 @@ JobResult run_job(const JobOptions& o) {
       *o.log << "warning: " << result.warning << '\n';
     record.resumed = fmt::format("resumed_from_step = {}\nresumed_from = \"{}\"\n", *resume_step,
                                  checkpoint->path);
+    // The wall time goes on from the last record: its total to its end, or to the last
+    // checkpoint of an invocation that was killed (what came after it is repeated now).
+    const RunRecord before = read_run_record(dir.string());
+    record.earlier_wall_seconds = before.wall_seconds.value_or(0.0);
+    record.invocations = std::max(before.invocations, 1) + 1;
     if (o.log)
       *o.log << fmt::format("resuming at step {} (t = {:.6g}) from {}\n", *resume_step,
                             checkpoint->state.time, checkpoint->path);
@@ -141,7 +157,10 @@ JobResult run_job(const JobOptions& o) {
   opts.every = params.output.every;
   opts.sample_at_start = !resume_step.has_value();
   opts.checkpoint_every = params.output.checkpoint_every;
-  opts.checkpoint = [&](const Simulation& s) { write_checkpoint(s, dir.string(), config_text); };
+  opts.checkpoint = [&](const Simulation& s) {
+    write_checkpoint(s, dir.string(), config_text);
+    write_text(dir / "run.toml", record.text()); // the wall time so far, should the run be killed
+  };
   opts.progress_seconds = params.output.progress_seconds;
   opts.progress = o.log;
   opts.terminal = o.terminal;

@@ -12,7 +12,7 @@
 #include "magsph/config/config_loader.hpp"
 #include "magsph/config/config_reader.hpp"
 #include "magsph/core/error.hpp"
-#include "magsph/sweep/run_record.hpp"
+#include "magsph/run/run_record.hpp"
 
 namespace magsph {
 namespace {

@@ -2,9 +2,10 @@
 // that skips both, an interrupted run that is resumed, --dry-run, and bad input (exit code 2).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
-
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -109,6 +110,14 @@ TEST(SweepCli, AnInterruptedRunIsResumed) {
   job.dir = (dir.path() / "out" / "0000_eta0=0.5").string();
   job.stop_at_step = 10;
   ASSERT_TRUE(run_job(job).interrupted);
+  // The wall time goes on from the record: make the first invocation look 1000 s long.
+  const fs::path record_path = fs::path(job.dir) / "run.toml";
+  std::string record = read_text(record_path);
+  ASSERT_NE(record.find("invocations = 1\n"), std::string::npos) << record;
+  const std::size_t total = record.find("wall_seconds_total = ");
+  ASSERT_NE(total, std::string::npos) << record;
+  record.replace(total, record.find('\n', total) - total, "wall_seconds_total = 1000.0");
+  std::ofstream(record_path) << record;
 
   const auto r = run_cli("sweep " + sweep + " --jobs 1");
   ASSERT_EQ(r.code, 0) << r.output;
@@ -118,6 +127,14 @@ TEST(SweepCli, AnInterruptedRunIsResumed) {
             std::string::npos);
   EXPECT_NE(read_text(dir.path() / "out" / "summary.csv").find("0000_eta0=0.5,0.5,"),
             std::string::npos);
+  EXPECT_NE(read_text(record_path).find("invocations = 2\n"), std::string::npos);
+  const auto rows = csv_rows(read_text(dir.path() / "out" / "summary.csv"));
+  ASSERT_EQ(rows.size(), 3u);
+  const auto column = std::find(rows[0].begin(), rows[0].end(), "wall_seconds") - rows[0].begin();
+  ASSERT_LT(column, static_cast<std::ptrdiff_t>(rows[1].size()));
+  const double wall = std::stod(rows[1][column]); // the resumed run: 1000 s and its second part
+  EXPECT_GE(wall, 1000.0);
+  EXPECT_LT(wall, 1100.0);
 }
 
 TEST(SweepCli, ALaterEndTimeExtendsCompletedRunsFromTheirCheckpoints) {

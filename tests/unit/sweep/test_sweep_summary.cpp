@@ -47,7 +47,11 @@ TEST(SweepSummary, AveragesOverWholeFieldPeriodsOfTheRunsField) {
   EXPECT_NEAR(row.average->mean, 1.5, 1e-6);
   EXPECT_TRUE(row.broken);
   ASSERT_TRUE(row.wall_seconds);
-  EXPECT_EQ(*row.wall_seconds, 3665.0);
+  EXPECT_EQ(*row.wall_seconds, 3665.0); // end - start: a record without the total
+  std::ofstream(dir.file("run.toml"), std::ios::app) << "wall_seconds_total = 7200.5\n";
+  const SweepRow resumed = summarise_run(dir.path().string(), {});
+  ASSERT_TRUE(resumed.wall_seconds);
+  EXPECT_EQ(*resumed.wall_seconds, 7200.5); // the sum over the invocations, when recorded
 }
 
 TEST(SweepSummary, JoiningIsNotABreakupAndUnfinishedRunsHaveNoAverage) {

@@ -1,7 +1,8 @@
-#include "magsph/sweep/run_record.hpp"
+#include "magsph/run/run_record.hpp"
 
 #include <time.h>
 
+#include <cstdint>
 #include <ctime>
 #include <filesystem>
 
@@ -33,6 +34,11 @@ RunRecord read_run_record(const std::string& dir) {
     return r;
   }
   r.status = record["status"].value_or(std::string());
+  r.invocations = static_cast<int>(record["invocations"].value_or(std::int64_t{0}));
+  if (const auto total = record["wall_seconds_total"].value<double>()) {
+    r.wall_seconds = *total;
+    return r;
+  }
   const auto start = utc_seconds(record, "start"), end = utc_seconds(record, "end");
   if (start && end)
     r.wall_seconds = *end - *start;
