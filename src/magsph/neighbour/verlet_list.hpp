@@ -32,10 +32,23 @@ public:
   /// (0: the OpenMP default). Without \p kind every particle counts as fluid.
   void build(std::span<const Vec3> x, int threads = 0, std::span<const Kind> kind = {});
 
-  /// Records that no particle moved more than \p distance since the last call; the list is
-  /// stale once the accumulated bound passes skin/2.
-  void note_displacement(double distance) noexcept { moved_ += distance; }
-  bool stale() const noexcept { return moved_ > 0.5 * skin_; }
+  /// Records one step's motion: no particle moved more than \p absolute, nor more than
+  /// \p deviation beyond the reference motion (reference_shear.hpp), whose rate times the
+  /// step is \p rate_dt.
+  void note_motion(double absolute, double deviation, double rate_dt) noexcept {
+    moved_ += absolute, deviated_ += deviation, sheared_ += rate_dt;
+  }
+  /// A motion with no reference (a displacement that is all deviation: particle shifting).
+  void note_displacement(double distance) noexcept { note_motion(distance, distance, 0.0); }
+  /// Whether a pair that was not listed may have come within the cut-off; two bounds, and the
+  /// list is stale only when both fail. With A the summed absolute bound, two particles
+  /// approach by at most 2A. With D the summed deviation and G the summed rate_dt since the
+  /// build, a pair's distance along the walls' normal changes by at most 2D, and the shear moves
+  /// a pair less than r_cut + 4D apart in that direction by at most (r_cut + 4D) G, so the list
+  /// is also safe while 2D + (r_cut + 4D) G <= skin (docs/MODEL.md, "Neighbour search").
+  bool stale() const noexcept {
+    return moved_ > 0.5 * skin_ && 2.0 * deviated_ + (cutoff_ + 4.0 * deviated_) * sheared_ > skin_;
+  }
 
   /// Writes the neighbours j > i of particle i (within cutoff + skin at the last build) to
   /// \p out, which holds at least max_row() entries: the fluid_count(i) fluid neighbours
@@ -62,7 +75,7 @@ public:
 private:
   Box box_;
   double cutoff_, skin_;
-  double moved_ = 0.0;
+  double moved_ = 0.0, deviated_ = 0.0, sheared_ = 0.0;
   bool split_by_kind_ = false;
   std::int64_t builds_ = 0;
   std::size_t pairs_ = 0, max_row_ = 0;

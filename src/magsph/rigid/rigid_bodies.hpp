@@ -17,6 +17,7 @@
 #include "magsph/core/box.hpp"
 #include "magsph/core/params.hpp"
 #include "magsph/core/particle_store.hpp"
+#include "magsph/core/reference_shear.hpp"
 
 namespace magsph {
 
@@ -66,8 +67,11 @@ public:
   /// Sets a free body's velocity and angular momentum (Omega follows from L); the pair
   /// splitting of the lubrication writes its result back this way.
   void set_momenta(int b, const Vec3& velocity, const Vec3& angular_momentum);
-  /// Upper bound of the distance any boundary particle moves in one step of dt.
-  double max_displacement(double dt) const noexcept;
+  /// Upper bound of the distance any boundary particle moves in one step of dt beyond the
+  /// reference motion \p u (none by default: the whole distance), over the bodies from
+  /// \p first on (the ones before it move with u exactly: the walls that define it).
+  double max_displacement(double dt, const ReferenceShear& u = {},
+                          std::size_t first = 0) const noexcept;
 
   std::size_t size() const noexcept { return bodies_.size(); }
 

@@ -79,18 +79,26 @@ void Simulation::step() {
   Vec3* v = store_.v.data();
   const Vec3* a = store_.a.data();
   const Kind* kind = store_.kind.data();
-  double vmax2 = 0.0;
+  // The list's skin is charged twice (VerletList::stale): with the particles' whole motion,
+  // and with what they move beyond the walls' shear u (none without walls), |v - u(x)|, plus
+  // the shear's rate for the pairs' relative motion.
+  const ReferenceShear shear = reference_shear();
+  double vmax2 = 0.0, deviation2 = 0.0, normal_speed = 0.0;
 
   // Kick and drift: v(n+1/2) = v + dt/2 a(n), x += dt v(n+1/2). The forces are then evaluated
   // with v(n+1/2) (Groot-Warren lambda = 1/2): a predictor v + dt a(n) would halve the stable
   // viscous time step (docs/MODEL.md, "Time integration").
-#pragma omp parallel for schedule(static) reduction(max : vmax2) num_threads(scratch_.threads())
+#pragma omp parallel for schedule(static) reduction(max                                            \
+                                                    : vmax2, deviation2, normal_speed)             \
+    num_threads(scratch_.threads())
   for (std::size_t i = 0; i < n; ++i) {
     if (kind[i] != Kind::Fluid)
       continue;
     v[i] += h * a[i];
     x[i] = box_.wrap(x[i] + dt_ * v[i]);
     vmax2 = std::max(vmax2, norm2(v[i]));
+    deviation2 = std::max(deviation2, norm2(v[i] - shear.velocity(x[i])));
+    normal_speed = std::max(normal_speed, std::abs(dot(v[i], shear.normal)));
   }
   // Rigid bodies the same way; their particles follow the rigid motion exactly. Each half
   // kick is followed by the lubrication over that half step, solved semi-implicitly with the
@@ -101,7 +109,14 @@ void Simulation::step() {
   bodies_.drift(dt_, box_);
   bodies_.place(store_, surfaces_, box_);
 
-  list_.note_displacement(std::max(std::sqrt(vmax2) * dt_, bodies_.max_displacement(dt_)));
+  // Over the drift a fluid particle's x.n moves by |v.n| dt, and u(x) with it by at most
+  // rate |v.n| dt (reference_shear.hpp); the walls that define u move with it exactly.
+  const double fluid_moved = std::sqrt(deviation2) * dt_ + shear.rate * normal_speed * dt_ * dt_;
+  list_.note_motion(
+      std::max(std::sqrt(vmax2) * dt_, bodies_.max_displacement(dt_)),
+      std::max(fluid_moved,
+               bodies_.max_displacement(dt_, shear, static_cast<std::size_t>(first_bead_body_))),
+      shear.rate * dt_);
   if (list_.stale())
     list_.build(store_.x, scratch_.threads(), store_.kind);
 
@@ -120,6 +135,12 @@ void Simulation::step() {
 
   time_ += dt_;
   ++step_;
+}
+
+ReferenceShear Simulation::reference_shear() const noexcept {
+  if (params_.box.kind != BoxParams::Kind::Walls)
+    return {};
+  return ReferenceShear::between(surfaces_[kBottomWall], surfaces_[kTopWall]);
 }
 
 void Simulation::shift_fluid() {

@@ -18,6 +18,7 @@
 #include "magsph/core/box.hpp"
 #include "magsph/core/params.hpp"
 #include "magsph/core/particle_store.hpp"
+#include "magsph/core/reference_shear.hpp"
 #include "magsph/interactions/bead_interactions.hpp"
 #include "magsph/neighbour/thread_scratch.hpp"
 #include "magsph/neighbour/verlet_list.hpp"
@@ -100,6 +101,8 @@ private:
   void shift_fluid();
   /// Moves the particle in slot order[s] to slot s, in the store and the bodies.
   void apply_order(std::span<const std::uint32_t> order);
+  /// The walls' shear that the neighbour list's skin is measured against (none without walls).
+  ReferenceShear reference_shear() const noexcept;
 
   SimulationParams params_;
   DerivedQuantities derived_;

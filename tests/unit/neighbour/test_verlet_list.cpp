@@ -2,10 +2,12 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 #include <set>
 #include <utility>
 
+#include "magsph/core/reference_shear.hpp"
 #include "magsph/neighbour/verlet_list.hpp"
 
 namespace magsph {
@@ -130,6 +132,112 @@ TEST(VerletList, StaleOnceDisplacementPassesHalfTheSkin) {
   list.note_displacement(0.06);
   EXPECT_FALSE(list.stale());
   list.note_displacement(0.06);
+  EXPECT_TRUE(list.stale());
+}
+
+/// A jittered lattice between two walls (z not periodic) sheared at rate g along x with
+/// random deviations, each step charged to the list as Simulation::step does: the whole
+/// displacement, the deviation bound and the reference shear's rate dt. Stops at the first
+/// step at which stale() holds, or at the first with an unlisted pair inside the cut-off.
+/// With \p deviation_only the deviations are charged as if they were the whole displacement
+/// (a rule without the shear term), and stepping goes on to \p max_steps regardless.
+struct ShearedSteps {
+  int stale_at = -1;    ///< first step at which stale() held (-1: never)
+  int unlisted_at = -1; ///< first step with an unlisted pair within the cut-off (-1: none)
+};
+ShearedSteps step_sheared_lattice(bool deviation_only, int max_steps) {
+  const double lz = 12.0, rc = 3.0, skin = 0.3, g = 0.01, dt = 1.0, wmax = 5e-4;
+  const Box box({12.0, 6.0, lz}, {true, true, false});
+  std::vector<Vec3> x;
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> jitter(-0.1, 0.1), unit(-1.0, 1.0);
+  for (int i = 0; i < 12; ++i)
+    for (int j = 0; j < 6; ++j)
+      for (int k = 0; k < 12; ++k)
+        x.push_back({i + 0.5 + jitter(rng), j + 0.5 + jitter(rng), k + 0.5 + jitter(rng)});
+  BodyGeometry low, high;
+  low.normal = {0.0, 0.0, 1.0}, high.normal = {0.0, 0.0, -1.0};
+  high.origin = {0.0, 0.0, lz};
+  low.velocity = {-0.5 * g * lz, 0.0, 0.0}, high.velocity = {0.5 * g * lz, 0.0, 0.0};
+  const ReferenceShear u = ReferenceShear::between(low, high);
+  EXPECT_NEAR(u.rate, g, 1e-15);
+  VerletList list(box, rc, skin);
+  list.build(x);
+  const Pairs in_list = listed(list);
+  ShearedSteps out;
+  for (int step = 1; step <= max_steps; ++step) {
+    double speed = 0.0, deviation = 0.0, normal_speed = 0.0;
+    for (Vec3& p : x) {
+      Vec3 w{unit(rng), unit(rng), unit(rng)};
+      w = w * (wmax / std::max(norm(w), 1.0));
+      const Vec3 v = u.velocity(p) + w;
+      p = box.wrap(p + v * dt);
+      speed = std::max(speed, norm(v));
+      deviation = std::max(deviation, norm(v - u.velocity(p)));
+      normal_speed = std::max(normal_speed, std::abs(v.z));
+    }
+    const double deviated = deviation * dt + u.rate * normal_speed * dt * dt;
+    if (deviation_only)
+      list.note_displacement(deviated);
+    else
+      list.note_motion(speed * dt, deviated, u.rate * dt);
+    if (list.stale() && out.stale_at < 0) {
+      out.stale_at = step;
+      if (!deviation_only)
+        return out;
+    }
+    for (const auto& pair : brute_force(box, x, rc))
+      if (!in_list.contains(pair)) {
+        out.unlisted_at = step;
+        return out;
+      }
+  }
+  return out;
+}
+
+TEST(VerletList, UnderAWallShearTheListStaysCompleteUntilStaleAndLastsLonger) {
+  // Charged with the deviations and the shear, the list holds every pair within the cut-off
+  // at every step before it says it is stale.
+  const ShearedSteps sheared = step_sheared_lattice(false, 200);
+  ASSERT_GT(sheared.stale_at, 0);
+  EXPECT_EQ(sheared.unlisted_at, -1);
+  // It lasts where the bound says: 2D + (r_c + 4D) G first passes the skin 0.3 after about
+  // 0.3 / (2 * 5e-4 + 3 * 0.01 + ...) = 9.6 steps, against 0.15 / 0.06 = 2.5 steps for the
+  // walls' whole speed (0.06) under the rule without a reference.
+  EXPECT_GE(sheared.stale_at, 9);
+  EXPECT_LE(sheared.stale_at, 10);
+  // Charged with the deviations alone, pairs of neighbours sheared past each other come
+  // within the cut-off unlisted long before that rule calls the list stale (2D > 0.3, about
+  // 300 steps): the shear term is what keeps the list safe.
+  const ShearedSteps deviation_only = step_sheared_lattice(true, 60);
+  EXPECT_GE(deviation_only.unlisted_at, sheared.stale_at);
+  EXPECT_EQ(deviation_only.stale_at, -1);
+}
+
+TEST(VerletList, WithoutAReferenceShearTheRuleIsHalfTheSkin) {
+  // Two planes that do not slide (one moves along its normal) give no reference motion.
+  BodyGeometry low, high;
+  low.normal = {0.0, 0.0, 1.0}, high.normal = {0.0, 0.0, -1.0};
+  high.origin = {0.0, 0.0, 10.0};
+  high.velocity = {0.0, 0.0, -0.1};
+  const ReferenceShear none = ReferenceShear::between(low, high);
+  EXPECT_EQ(none.rate, 0.0);
+  EXPECT_EQ(norm(none.velocity({1.0, 2.0, 5.0})), 0.0);
+  const Box box({3.0, 3.0, 3.0}, {true, true, true});
+  VerletList list(box, 0.9, 0.2);
+  list.build(random_points({0, 0, 0}, {3, 3, 3}, 10, 1));
+  list.note_motion(0.0999, 0.0999, none.rate * 1.0);
+  EXPECT_FALSE(list.stale());
+  list.note_motion(0.0002, 0.0002, none.rate * 1.0);
+  EXPECT_TRUE(list.stale());
+  // With a shear the list is stale only when both bounds fail: the whole displacement
+  // (here 0.11 > skin/2) and the deviation with the shear (2 * 0.01 + 0.9 * 0.05 < 0.2).
+  list.build(random_points({0, 0, 0}, {3, 3, 3}, 10, 1));
+  list.note_motion(0.11, 0.01, 0.05);
+  EXPECT_FALSE(list.stale());
+  list.note_motion(0.0, 0.0, 0.1); // 0.02 + 0.94 * 0.15 = 0.161
+  EXPECT_FALSE(list.stale());
+  list.note_motion(0.0, 0.0, 0.05); // 0.02 + 0.94 * 0.2 = 0.208
   EXPECT_TRUE(list.stale());
 }
 

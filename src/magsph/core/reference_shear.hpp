@@ -1,0 +1,59 @@
+#pragma once
+/// \file reference_shear.hpp
+/// The shear of two sliding walls, as the reference motion against which the neighbour list's
+/// skin is spent (neighbour/verlet_list.hpp). Between walls at s = x.n = s_low and s_high moving
+/// tangentially at u_low and u_high, the reference velocity is
+///   u(x) = u_low + (u_high - u_low) clamp((x.n - s_low)/(s_high - s_low), 0, 1),
+/// tangential and a function of x.n alone, with |u(x) - u(y)| <= rate |x.n - y.n|. The wall
+/// particles move with it exactly, the fluid of a Couette flow nearly; what a particle moves
+/// beyond it is its deviation. Neighbours drift apart under u only as fast as their distance
+/// along n allows (rate r_cut for a pair within the cut-off), not at the walls' speed, so a
+/// list whose skin is charged with the deviations and this relative shear (VerletList::stale)
+/// is rebuilt far less often in a sheared cell, and is as safe.
+
+#include <algorithm>
+#include <cmath>
+
+#include "magsph/core/body.hpp"
+#include "magsph/core/vec3.hpp"
+
+namespace magsph {
+
+struct ReferenceShear {
+  Vec3 normal{0.0, 0.0, 1.0}; ///< n, from the low wall into the fluid
+  double s_low = 0.0, s_high = 1.0;
+  Vec3 u_low{}, u_high{};
+  double rate = 0.0; ///< |u_high - u_low| / (s_high - s_low) [T^-1]; 0: no reference motion
+
+  /// u(x) [L T^-1]; zero everywhere when rate is 0 and the walls are at rest.
+  Vec3 velocity(const Vec3& x) const noexcept {
+    const double f = std::clamp((dot(x, normal) - s_low) / (s_high - s_low), 0.0, 1.0);
+    return u_low + (u_high - u_low) * f;
+  }
+
+  /// The reference of two planes: parallel, facing each other, each moving within its plane.
+  /// Anything else (a wall moving along its normal, planes at an angle) gives no reference
+  /// (rate 0, u = 0), and the list falls back to the particles' whole displacement.
+  static ReferenceShear between(const BodyGeometry& low, const BodyGeometry& high) noexcept {
+    ReferenceShear r;
+    constexpr double kTolerance = 1e-12;
+    const bool planes =
+        low.shape == BodyGeometry::Shape::Plane && high.shape == BodyGeometry::Shape::Plane;
+    const Vec3 n = low.normal;
+    const double gap = dot(high.origin - low.origin, n);
+    const double scale = std::max(norm(low.velocity), norm(high.velocity));
+    if (!planes || norm(n + high.normal) > kTolerance || !(gap > 0.0) ||
+        std::abs(dot(low.velocity, n)) > kTolerance * scale ||
+        std::abs(dot(high.velocity, n)) > kTolerance * scale)
+      return r;
+    r.normal = n;
+    r.s_low = dot(low.origin, n);
+    r.s_high = dot(high.origin, n);
+    r.u_low = low.velocity;
+    r.u_high = high.velocity;
+    r.rate = norm(high.velocity - low.velocity) / gap;
+    return r;
+  }
+};
+
+} // namespace magsph
