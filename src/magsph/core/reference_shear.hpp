@@ -23,7 +23,10 @@ struct ReferenceShear {
   Vec3 normal{0.0, 0.0, 1.0}; ///< n, from the low wall into the fluid
   double s_low = 0.0, s_high = 1.0;
   Vec3 u_low{}, u_high{};
-  double rate = 0.0; ///< |u_high - u_low| / (s_high - s_low) [T^-1]; 0: no reference motion
+  double rate = 0.0; ///< |u_high - u_low| / (s_high - s_low) [T^-1]
+  /// Whether two walls define u (between() accepted them): their particles then move with it
+  /// exactly. Otherwise u = 0 and every particle's deviation is its whole motion.
+  bool from_walls = false;
 
   /// u(x) [L T^-1]; zero everywhere when rate is 0 and the walls are at rest.
   Vec3 velocity(const Vec3& x) const noexcept {
@@ -33,7 +36,8 @@ struct ReferenceShear {
 
   /// The reference of two planes: parallel, facing each other, each moving within its plane.
   /// Anything else (a wall moving along its normal, planes at an angle) gives no reference
-  /// (rate 0, u = 0), and the list falls back to the particles' whole displacement.
+  /// (rate 0, u = 0, from_walls false), and the list falls back to the particles' whole
+  /// displacement, the walls' included.
   static ReferenceShear between(const BodyGeometry& low, const BodyGeometry& high) noexcept {
     ReferenceShear r;
     constexpr double kTolerance = 1e-12;
@@ -52,6 +56,7 @@ struct ReferenceShear {
     r.u_low = low.velocity;
     r.u_high = high.velocity;
     r.rate = norm(high.velocity - low.velocity) / gap;
+    r.from_walls = true;
     return r;
   }
 };

@@ -112,11 +112,11 @@ void Simulation::step() {
   // Over the drift a fluid particle's x.n moves by |v.n| dt, and u(x) with it by at most
   // rate |v.n| dt (reference_shear.hpp); the walls that define u move with it exactly.
   const double fluid_moved = std::sqrt(deviation2) * dt_ + shear.rate * normal_speed * dt_ * dt_;
-  list_.note_motion(
-      std::max(std::sqrt(vmax2) * dt_, bodies_.max_displacement(dt_)),
-      std::max(fluid_moved,
-               bodies_.max_displacement(dt_, shear, static_cast<std::size_t>(first_bead_body_))),
-      shear.rate * dt_);
+  const std::size_t off_reference =
+      shear.from_walls ? static_cast<std::size_t>(first_bead_body_) : 0;
+  list_.note_motion(std::max(std::sqrt(vmax2) * dt_, bodies_.max_displacement(dt_)),
+                    std::max(fluid_moved, bodies_.max_displacement(dt_, shear, off_reference)),
+                    shear.rate * dt_);
   if (list_.stale())
     list_.build(store_.x, scratch_.threads(), store_.kind);
 

@@ -161,6 +161,7 @@ ShearedSteps step_sheared_lattice(bool deviation_only, int max_steps) {
   low.velocity = {-0.5 * g * lz, 0.0, 0.0}, high.velocity = {0.5 * g * lz, 0.0, 0.0};
   const ReferenceShear u = ReferenceShear::between(low, high);
   EXPECT_NEAR(u.rate, g, 1e-15);
+  EXPECT_TRUE(u.from_walls);
   VerletList list(box, rc, skin);
   list.build(x);
   const Pairs in_list = listed(list);
@@ -222,6 +223,7 @@ TEST(VerletList, WithoutAReferenceShearTheRuleIsHalfTheSkin) {
   high.velocity = {0.0, 0.0, -0.1};
   const ReferenceShear none = ReferenceShear::between(low, high);
   EXPECT_EQ(none.rate, 0.0);
+  EXPECT_FALSE(none.from_walls); // so the walls' own motion is charged as deviation
   EXPECT_EQ(norm(none.velocity({1.0, 2.0, 5.0})), 0.0);
   const Box box({3.0, 3.0, 3.0}, {true, true, true});
   VerletList list(box, 0.9, 0.2);
