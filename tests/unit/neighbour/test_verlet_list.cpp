@@ -233,7 +233,7 @@ TEST(VerletList, WithoutAReferenceShearTheRuleIsHalfTheSkin) {
   list.note_motion(0.0002, 0.0002, none.rate * 1.0);
   EXPECT_TRUE(list.stale());
   // With a shear the list is stale only when both bounds fail: the whole displacement
-  // (here 0.11 > skin/2) and the deviation with the shear (2 * 0.01 + 0.9 * 0.05 < 0.2).
+  // (here 0.11 > skin/2) and the deviation with the shear (0.02 + 0.94 * 0.05 = 0.067).
   list.build(random_points({0, 0, 0}, {3, 3, 3}, 10, 1));
   list.note_motion(0.11, 0.01, 0.05);
   EXPECT_FALSE(list.stale());
