@@ -292,9 +292,9 @@ void SphFluid::compute_forces(const VerletList& list, std::span<const BodyGeomet
           fluid_i ? row_kernel(c, i, {row.data(), m_fluid}, x, v, p, inv_d2, out, grad) : RowSums{};
       Vec3 fi = sums.force, gi = sums.gradient;
       // Pairs with a boundary particle on either side: Morris no-slip, or the background
-      // pressure between two bodies.
-      // A boundary row's boundary neighbours (after its fluid ones) count only where they
-      // belong to another body; most are of the same wall or bead, skipped before any geometry.
+      // pressure between two bodies. A boundary row's boundary neighbours (after its fluid
+      // ones) count only where they belong to another body; most are of the same wall or bead,
+      // skipped before any geometry, and without the background pressure none is visited.
       const std::size_t m_end = fluid_i || between_bodies ? m : list.fluid_count(i);
       for (std::size_t k = m_fluid; k < m_end; ++k) {
         const std::uint32_t j = row[k];
