@@ -15,6 +15,7 @@ gamma_dot/omega_H <= RMAX, and prints and draws it for both senses (docs/REPRODU
 
   /usr/bin/python3 scripts/plot_sweep.py SWEEP_DIR                     # Fig. 2
   /usr/bin/python3 scripts/plot_sweep.py SWEEP_DIR --rigid-chain 1     # Fig. 2 with the law
+  /usr/bin/python3 scripts/plot_sweep.py CO_DIR COUNTER_DIR            # two sweeps in one figure
   /usr/bin/python3 scripts/plot_sweep.py SWEEP_DIR --x mason --log --martin-anderson --phi auto
   /usr/bin/python3 scripts/plot_sweep.py SWEEP_DIR --x phi             # Fig. 13
   /usr/bin/python3 scripts/plot_sweep.py SWEEP_DIR --x chains --realisations   # Fig. 16"""
@@ -81,22 +82,21 @@ def config_group(run_dir, key):
     return None if value is None else str(value)
 
 
-def rows_of(s, args):
-    """(x, group, eta, error, broken, name) of every row with an average, x from the summary
-    column or the run's config."""
+def rows_of(sweep_dir, s, args):
+    """(x, group, eta, error, broken, run directory) of every row of one sweep with an average,
+    x and group from the summary's columns or, for keys the sweep did not vary, the run's config."""
     out = []
     for k, name in enumerate(s["name"]):
         eta = number(s["eta_over_eta0_mean"][k])
         if math.isnan(eta):
             continue
-        x = number(s[args.x][k]) if args.x in s else from_config(os.path.join(args.sweep_dir, name), args.x)
+        run_dir = os.path.join(sweep_dir, name)
+        x = number(s[args.x][k]) if args.x in s else from_config(run_dir, args.x)
         if math.isnan(x):
-            fail(f"summary.csv: {args.x} of {name} is not a number")
-        group = s[args.by][k] if args.by in s else config_group(os.path.join(args.sweep_dir, name), args.by)
+            fail(f"{sweep_dir}/summary.csv: {args.x} of {name} is not a number")
+        group = s[args.by][k] if args.by in s else config_group(run_dir, args.by)
         out.append((x, group, eta, number(s["eta_over_eta0_error"][k]),
-                    int(number(s["broken"][k]) == 1), name))
-    if not out:
-        fail(f"no row of {args.sweep_dir}/summary.csv has an eta/eta0 average yet")
+                    int(number(s["broken"][k]) == 1), run_dir))
     return out
 
 
@@ -163,7 +163,8 @@ def rigid_chain(ax, rows, rmax):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("sweep_dir", help="a sweep directory (holds summary.csv)")
+    ap.add_argument("sweep_dir", nargs="+",
+                    help="sweep directories (each holds summary.csv); their rows are drawn together")
     ap.add_argument("--x", default="magnetics.groups.ratio",
                     help="abscissa: a column, phi, mason, chains, or a dotted config key")
     ap.add_argument("--by", default="magnetics.sense",
@@ -178,17 +179,22 @@ def main():
     ap.add_argument("--rigid-chain", type=float, metavar="RMAX",
                     help="fit eta/eta0 = A - s B/ratio to the co-rotating rows with ratio <= RMAX "
                     "and draw it for both senses (needs --by magnetics.sense)")
-    ap.add_argument("--output", help="image (PNG or PDF; both are written); default SWEEP_DIR/sweep.png")
+    ap.add_argument("--output", help="image (PNG or PDF; both are written); default "
+                    "sweep.png in the first SWEEP_DIR")
     args = ap.parse_args()
 
     if args.phi and args.phi != "auto" and not number(args.phi) > 0:
         fail(f"--phi {args.phi}: needs a positive volume fraction or 'auto'")
-    path = os.path.join(args.sweep_dir, "summary.csv")
-    s = read_table(path)
-    for col in ("name", "eta_over_eta0_mean", "eta_over_eta0_error", "broken"):
-        if col not in s:
-            fail(f"{path} has no column {col!r}")
-    rows = rows_of(s, args)
+    rows = []
+    for sweep_dir in args.sweep_dir:
+        path = os.path.join(sweep_dir, "summary.csv")
+        s = read_table(path)
+        for col in ("name", "eta_over_eta0_mean", "eta_over_eta0_error", "broken"):
+            if col not in s:
+                fail(f"{path} has no column {col!r}")
+        rows += rows_of(sweep_dir, s, args)
+    if not rows:
+        fail(f"no row of {', '.join(args.sweep_dir)} has an eta/eta0 average yet")
     groups = sorted(set(r[1] for r in rows), key=str)
     fig, ax = plt.subplots(figsize=(6, 4))
     by = args.by if groups != [None] else ""
@@ -217,7 +223,7 @@ def main():
         if args.martin_anderson:
             martin_anderson(ax, x, y, g)
     if args.phi:
-        phis = [from_config(os.path.join(args.sweep_dir, r[5]), "phi") for r in rows]
+        phis = [from_config(r[5], "phi") for r in rows]
         phi = sum(phis) / len(phis) if args.phi == "auto" else number(args.phi)
         if args.phi == "auto" and max(phis) - min(phis) > 1e-3 * phi:
             print(f"note: the runs' phi ranges over [{min(phis):.4g}, {max(phis):.4g}]; using the mean")
@@ -238,7 +244,7 @@ def main():
     ax.set_ylabel(r"$\langle\eta\rangle/\eta_0$")
     if groups != [None] or args.martin_anderson or args.phi or args.rigid_chain is not None:
         ax.legend(fontsize=8)
-    save(fig, args.output, os.path.join(args.sweep_dir, "sweep.png"))
+    save(fig, args.output, os.path.join(args.sweep_dir[0], "sweep.png"))
 
 
 if __name__ == "__main__":

@@ -130,6 +130,18 @@ def checks(tmp):
     check(f"{a:.4f} -+ {b:.4f} / ratio" in out, f"rigid-chain fit over ratio <= 1: A = {a}, B = {b}")
     check("-0.1000" in out and "+0.0300" in out,
           "rigid-chain law: the excluded co row 0.1 below it, the counter row 0.03 above it")
+    # A second sweep's rows are drawn and fitted with the first's: a counter-rotating run of
+    # its own sweep, 0.05 above the law.
+    other = os.path.join(tmp, "law_counter")
+    os.makedirs(other)
+    with open(os.path.join(other, "summary.csv"), "w") as f:
+        f.write("index,name,magnetics.groups.ratio,magnetics.sense,eta_over_eta0_mean,"
+                "eta_over_eta0_error,eta_over_eta0_min,eta_over_eta0_max,n_blocks,averaged_over,"
+                "field_period[T],broken,wall_seconds,status\n")
+        f.write(f"0,run0,1.0,counter,{a + b + 0.05!r},0.01,0,2,2,periods,1000,0,10,completed\n")
+    out = run("plot_sweep.py", law, other, "--rigid-chain", "1", "--output", os.path.join(tmp, "l2.png"))
+    check(f"{a:.4f} -+ {b:.4f} / ratio" in out and "+0.0500" in out and "+0.0300" in out,
+          "two sweep directories: the second's counter row 0.05 above the first's law")
 
     # solvent_moment.py on a checkpoint of the lattice at rest between walls: every fluid
     # particle's shear moment is the lattice's, 0.882 (lattice_shear_moment(1, false)), and the
