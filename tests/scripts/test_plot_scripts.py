@@ -120,12 +120,15 @@ def checks(tmp):
     a, b = 1.36, 0.26
     pts = [(0.16, "co", a - b / 0.16), (0.5, "co", a - b / 0.5), (1.0, "co", a - b),
            (3.6, "co", a - b / 3.6 - 0.1), (0.5, "counter", a + b / 0.5 + 0.03)]
-    with open(os.path.join(law, "summary.csv"), "w") as f:
-        f.write("index,name,magnetics.groups.ratio,magnetics.sense,eta_over_eta0_mean,"
-                "eta_over_eta0_error,eta_over_eta0_min,eta_over_eta0_max,n_blocks,averaged_over,"
-                "field_period[T],broken,wall_seconds,status\n")
-        for k, (r, sense, eta) in enumerate(pts):
-            f.write(f"{k},run{k},{r},{sense},{eta!r},0.01,0,2,2,periods,1000,0,10,completed\n")
+    def ratio_summary(sweep, rows):  # (ratio, sense, eta/eta0) per run
+        with open(os.path.join(sweep, "summary.csv"), "w") as f:
+            f.write("index,name,magnetics.groups.ratio,magnetics.sense,eta_over_eta0_mean,"
+                    "eta_over_eta0_error,eta_over_eta0_min,eta_over_eta0_max,n_blocks,"
+                    "averaged_over,field_period[T],broken,wall_seconds,status\n")
+            for k, (r, sense, eta) in enumerate(rows):
+                f.write(f"{k},run{k},{r},{sense},{eta!r},0.01,0,2,2,periods,1000,0,10,completed\n")
+
+    ratio_summary(law, pts)
     out = run("plot_sweep.py", law, "--rigid-chain", "1", "--output", os.path.join(tmp, "l.png"))
     check(f"{a:.4f} -+ {b:.4f} / ratio" in out, f"rigid-chain fit over ratio <= 1: A = {a}, B = {b}")
     check("-0.1000" in out and "+0.0300" in out,
@@ -134,11 +137,7 @@ def checks(tmp):
     # its own sweep, 0.05 above the law.
     other = os.path.join(tmp, "law_counter")
     os.makedirs(other)
-    with open(os.path.join(other, "summary.csv"), "w") as f:
-        f.write("index,name,magnetics.groups.ratio,magnetics.sense,eta_over_eta0_mean,"
-                "eta_over_eta0_error,eta_over_eta0_min,eta_over_eta0_max,n_blocks,averaged_over,"
-                "field_period[T],broken,wall_seconds,status\n")
-        f.write(f"0,run0,1.0,counter,{a + b + 0.05!r},0.01,0,2,2,periods,1000,0,10,completed\n")
+    ratio_summary(other, [(1.0, "counter", a + b + 0.05)])
     out = run("plot_sweep.py", law, other, "--rigid-chain", "1", "--output", os.path.join(tmp, "l2.png"))
     check(f"{a:.4f} -+ {b:.4f} / ratio" in out and "+0.0500" in out and "+0.0300" in out,
           "two sweep directories: the second's counter row 0.05 above the first's law")
