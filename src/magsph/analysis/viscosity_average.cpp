@@ -40,27 +40,38 @@ ViscosityAverage average_viscosity(std::span<const double> t, std::span<const do
                                     r.transient, t0, t_end));
   const double spacing = span / static_cast<double>(t.size() - 1);
   const double after = span - r.transient;
-  const int periods =
-      period > 0.0
-          ? static_cast<int>(std::floor(after / period + kBoundaryTolerance * spacing / period))
-          : 0;
+  // Whole blocks of length `block` that fit after the transient, a sample on a boundary
+  // counted in.
+  const auto fitting = [&](double block) {
+    return block > 0.0
+               ? static_cast<int>(std::floor(after / block + kBoundaryTolerance * spacing / block))
+               : 0;
+  };
+  const int periods = fitting(period), halves = fitting(0.5 * period);
   double length = 0.0; // of one block
   if (periods >= 2) {
     r.blocks = periods;
     length = period;
-    r.window_start = t_end - periods * period;
     r.method = fmt::format("{} whole field periods of {:.6g} [T]", periods, period);
+  } else if (halves >= 2) {
+    r.blocks = halves;
+    r.kind = AverageBlocks::HalfPeriods;
+    length = 0.5 * period;
+    r.method = fmt::format("{} whole half periods of {:.6g} [T] (only {} whole field period(s) "
+                           "of {:.6g} [T] after the transient; the forcing repeats every half "
+                           "period)",
+                           halves, length, periods, period);
   } else {
     r.blocks = kFallbackBlocks;
-    r.whole_periods = false;
-    r.window_start = t0 + r.transient;
-    length = (t_end - r.window_start) / kFallbackBlocks;
+    r.kind = AverageBlocks::Equal;
+    length = (t_end - t0 - r.transient) / kFallbackBlocks;
     r.method = fmt::format("{} equal blocks of {:.6g} [T] ({})", kFallbackBlocks, length,
-                           period > 0.0 ? fmt::format("only {} whole field period(s) of {:.6g} "
+                           period > 0.0 ? fmt::format("only {} whole half period(s) of {:.6g} "
                                                       "[T] after the transient",
-                                                      periods, period)
+                                                      halves, 0.5 * period)
                                         : std::string("no field period"));
   }
+  r.window_start = t_end - r.blocks * length;
   r.window_end = t_end;
 
   const double tolerance = kBoundaryTolerance * spacing / length;
@@ -112,6 +123,18 @@ ViscositySeries read_viscosity_series(const std::string& series_csv) {
                               "wall viscosity)",
                               series_csv));
   return {table.column(*time), table.column(*eta)};
+}
+
+const char* to_string(AverageBlocks blocks) noexcept {
+  switch (blocks) {
+  case AverageBlocks::Periods:
+    return "periods";
+  case AverageBlocks::HalfPeriods:
+    return "half_periods";
+  case AverageBlocks::Equal:
+    return "equal_blocks";
+  }
+  return "equal_blocks";
 }
 
 double field_period(const MagneticParams& m) {

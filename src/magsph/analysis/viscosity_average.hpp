@@ -12,11 +12,17 @@
 /// standard error of the mean of the n block means b_k,
 ///   error = s_b / sqrt(n),  s_b^2 = sum_k (b_k - mean(b))^2 / (n - 1),
 /// which is the same number as the population standard deviation of the b_k over sqrt(n - 1).
-/// It needs n >= 2; with fewer whole periods, or without a period, the post-transient window
-/// (t_0 + transient, t_last] is cut into kFallbackBlocks equal blocks instead, and the result
-/// says so. Averaging over whole periods removes the periodic response exactly; the block
-/// means of a stationary signal are nearly independent when a block is much longer than the
-/// correlation time, which is what makes s_b / sqrt(n) an honest error bar.
+/// It needs n >= 2. With fewer whole periods the blocks are whole half periods, counted back
+/// in the same way, when at least two fit: the dipole forces depend on the field only through
+/// products of two induced moments (m = m0 h, eq. 10), and both periodic protocols have
+/// h(t + P/2) = -h(t), so the model's forcing, and eta(t) once periodic, repeats every half
+/// period. Without a period, or with fewer than two half periods, the post-transient window
+/// (t_0 + transient, t_last] is cut into kFallbackBlocks equal blocks instead. The result says
+/// which. Averaging over whole periods (or half periods) removes the periodic response
+/// exactly, where equal blocks would put its oscillation into the error bar; the block means
+/// of a stationary signal are nearly independent when a block is much longer than the
+/// correlation time, which is what makes s_b / sqrt(n) an honest error bar. Whole periods
+/// stay first when two fit: longer blocks are less correlated.
 
 #include <cstddef>
 #include <optional>
@@ -35,8 +41,18 @@ public:
   using Error::Error;
 };
 
-/// Blocks used when fewer than two whole field periods fit after the transient.
+/// Blocks used when fewer than two whole half periods (or no period) fit after the transient.
 inline constexpr int kFallbackBlocks = 8;
+
+/// What the blocks of an average are.
+enum class AverageBlocks {
+  Periods,     ///< whole field periods
+  HalfPeriods, ///< whole half periods (fewer than two whole periods fit)
+  Equal,       ///< kFallbackBlocks equal blocks (no period, or fewer than two half periods)
+};
+
+/// The summary.csv word for \p blocks: "periods", "half_periods" or "equal_blocks".
+const char* to_string(AverageBlocks blocks) noexcept;
 
 struct AverageOptions {
   double period = 0.0; ///< [T] field period 2 pi / omega_H; 0: none
@@ -45,18 +61,18 @@ struct AverageOptions {
 };
 
 struct ViscosityAverage {
-  double mean = 0.0;         ///< mean of eta/eta0 over the window
-  double error = 0.0;        ///< standard error of the mean from the block means
-  double min = 0.0;          ///< smallest sample in the window
-  double max = 0.0;          ///< largest sample in the window
-  int blocks = 0;            ///< number of blocks
-  bool whole_periods = true; ///< blocks are field periods (false: kFallbackBlocks equal blocks)
-  std::size_t samples = 0;   ///< samples in the window
-  double transient = 0.0;    ///< [T] the transient used
-  double window_start = 0.0; ///< [T] the window is (window_start, window_end]
-  double window_end = 0.0;   ///< [T] the time of the last sample
-  std::string method;        ///< how the blocks were chosen, in words
-  std::vector<double> block_means; ///< the mean of each block, earliest first
+  double mean = 0.0;                           ///< mean of eta/eta0 over the window
+  double error = 0.0;                          ///< standard error of the mean from the block means
+  double min = 0.0;                            ///< smallest sample in the window
+  double max = 0.0;                            ///< largest sample in the window
+  int blocks = 0;                              ///< number of blocks
+  AverageBlocks kind = AverageBlocks::Periods; ///< what the blocks are
+  std::size_t samples = 0;                     ///< samples in the window
+  double transient = 0.0;                      ///< [T] the transient used
+  double window_start = 0.0;                   ///< [T] the window is (window_start, window_end]
+  double window_end = 0.0;                     ///< [T] the time of the last sample
+  std::string method;                          ///< how the blocks were chosen, in words
+  std::vector<double> block_means;             ///< the mean of each block, earliest first
 };
 
 /// The average of \p y (eta/eta0) sampled at increasing times \p t. Throws AnalysisError when

@@ -99,7 +99,7 @@ SweepRow summarise_run(const std::string& dir, const SummaryOptions& options) {
     if (row.period > 0.0) {
       const ViscosityAverage all =
           average_viscosity(s.t, s.eta, {.period = row.period, .transient = 0.0});
-      if (all.whole_periods)
+      if (all.kind == AverageBlocks::Periods)
         row.period_means = all.block_means;
     }
   } catch (const Error& e) {
@@ -125,7 +125,7 @@ std::string summary_csv(const SweepPlan& plan, const std::vector<SweepRow>& rows
     }
     if (const auto& a = row.average)
       out += fmt::format(",{},{},{},{},{},{}", number(a->mean), number(a->error), number(a->min),
-                         number(a->max), a->blocks, a->whole_periods ? "periods" : "equal_blocks");
+                         number(a->max), a->blocks, to_string(a->kind));
     else
       out += ",,,,,,";
     out += fmt::format(",{},{},{},{}", number(row.period), row.broken ? 1 : 0,

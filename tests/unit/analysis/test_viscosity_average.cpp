@@ -37,7 +37,7 @@ TEST(ViscosityAverage, SineAveragesToItsOffsetOverWholePeriods) {
     return 1.25 + 0.5 * std::sin(2 * pi * t / period + 0.3);
   });
   const ViscosityAverage a = average_viscosity(s.t, s.y, {.period = period, .transient = {}});
-  EXPECT_TRUE(a.whole_periods);
+  EXPECT_EQ(a.kind, AverageBlocks::Periods);
   EXPECT_EQ(a.blocks, 8); // (18.7 - 2) / 2 = 8.35 periods after the default transient
   EXPECT_NEAR(a.mean, 1.25, 1e-12);
   EXPECT_LT(a.error, 1e-12); // every period averages to the offset
@@ -77,7 +77,7 @@ TEST(ViscosityAverage, BlockMeansFollowAClimbPeriodByPeriod) {
 TEST(ViscosityAverage, WithoutAPeriodEightEqualBlocksAfterAQuarterOfTheRun) {
   const Series s = sample(0.1, 40.0, [](double t) { return t < 9.0 ? -7.0 : 3.0; });
   const ViscosityAverage a = average_viscosity(s.t, s.y);
-  EXPECT_FALSE(a.whole_periods);
+  EXPECT_EQ(a.kind, AverageBlocks::Equal);
   EXPECT_EQ(a.blocks, kFallbackBlocks);
   EXPECT_DOUBLE_EQ(a.transient, 10.0);
   EXPECT_DOUBLE_EQ(a.mean, 3.0);
@@ -85,13 +85,45 @@ TEST(ViscosityAverage, WithoutAPeriodEightEqualBlocksAfterAQuarterOfTheRun) {
   EXPECT_NE(a.method.find("no field period"), std::string::npos) << a.method;
 }
 
-TEST(ViscosityAverage, FewerThanTwoWholePeriodsFallsBackToEqualBlocks) {
-  const Series s = sample(0.01, 2.5, [](double t) { return 1.0 + 0.1 * t; });
+TEST(ViscosityAverage, FewerThanTwoWholePeriodsFallsBackToHalfPeriods) {
+  // eta(t) of a chain in a rotating field oscillates at twice the field frequency (the forces
+  // are quadratic in H). 1.5 periods after the one-period transient: three half periods, each
+  // a whole oscillation, so the mean is the offset and the error bar zero. Eight equal blocks
+  // of the same window would each hold three eighths of an oscillation.
+  const double period = 1.0;
+  const Series s =
+      sample(0.005, 2.5, [&](double t) { return 0.8 + std::cos(4 * pi * t / period); });
+  const ViscosityAverage a = average_viscosity(s.t, s.y, {.period = period, .transient = {}});
+  EXPECT_EQ(a.kind, AverageBlocks::HalfPeriods);
+  EXPECT_STREQ(to_string(a.kind), "half_periods");
+  EXPECT_EQ(a.blocks, 3);
+  EXPECT_NEAR(a.window_start, 1.0, 1e-12);
+  EXPECT_NEAR(a.mean, 0.8, 1e-12);
+  EXPECT_LT(a.error, 1e-12);
+  EXPECT_NE(a.method.find("only 1 whole field period"), std::string::npos) << a.method;
+  EXPECT_NE(a.method.find("3 whole half periods of 0.5 [T]"), std::string::npos) << a.method;
+
+  // The window is counted back from the last sample, as for whole periods: 1.3 periods after
+  // the transient hold two half periods, (1.3, 2.3].
+  const Series longer = sample(0.005, 2.3, [](double t) { return t; });
+  const ViscosityAverage b =
+      average_viscosity(longer.t, longer.y, {.period = 1.0, .transient = {}});
+  EXPECT_EQ(b.kind, AverageBlocks::HalfPeriods);
+  ASSERT_EQ(b.block_means.size(), 2u);
+  EXPECT_NEAR(b.window_start, 1.3, 1e-12);
+  EXPECT_NEAR(b.block_means[0], 1.55, 1e-2);
+  EXPECT_NEAR(b.block_means[1], 2.05, 1e-2);
+}
+
+TEST(ViscosityAverage, FewerThanTwoHalfPeriodsFallsBackToEqualBlocks) {
+  const Series s = sample(0.01, 1.8, [](double t) { return 1.0 + 0.1 * t; });
   const ViscosityAverage a = average_viscosity(s.t, s.y, {.period = 1.0, .transient = {}});
-  EXPECT_FALSE(a.whole_periods); // 1.5 periods after the one-period transient
+  EXPECT_EQ(a.kind, AverageBlocks::Equal); // 0.8 periods after the one-period transient
+  EXPECT_STREQ(to_string(a.kind), "equal_blocks");
   EXPECT_EQ(a.blocks, kFallbackBlocks);
   EXPECT_NEAR(a.window_start, 1.0, 1e-12);
-  EXPECT_NE(a.method.find("only 1 whole field period"), std::string::npos) << a.method;
+  EXPECT_NEAR(a.mean, 1.14, 1e-3);
+  EXPECT_NE(a.method.find("only 1 whole half period"), std::string::npos) << a.method;
 }
 
 // White noise of standard deviation sigma: the error bar estimates the spread of the mean,

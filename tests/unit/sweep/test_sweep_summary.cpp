@@ -42,7 +42,7 @@ TEST(SweepSummary, AveragesOverWholeFieldPeriodsOfTheRunsField) {
   EXPECT_EQ(row.status, "completed");
   EXPECT_NEAR(row.period, 2.0, 1e-6);
   ASSERT_TRUE(row.average) << row.note;
-  EXPECT_TRUE(row.average->whole_periods);
+  EXPECT_EQ(row.average->kind, AverageBlocks::Periods);
   EXPECT_EQ(row.average->blocks, 9); // 10 periods less the one-period transient
   EXPECT_NEAR(row.average->mean, 1.5, 1e-6);
   EXPECT_TRUE(row.broken);
@@ -91,6 +91,20 @@ TEST(SweepSummary, ATransientStrainDiscardsMoreAndThePeriodMeansShowTheClimb) {
   ASSERT_EQ(strained.period_means.size(), 10u); // every whole period, the transient included
   for (std::size_t k = 1; k < 10; ++k)
     EXPECT_NEAR(strained.period_means[k] - strained.period_means[k - 1], 0.02, 1e-9) << k;
+}
+
+TEST(SweepSummary, FewerThanTwoPeriodsAfterTheTransientAreAveragedOverHalfPeriods) {
+  TempDir dir;
+  write_run(dir, false);
+  // 1.5 periods of 2 T after a transient of 17 T: three half periods; the period means are
+  // those of the whole run, as before.
+  const SweepRow row =
+      summarise_run(dir.path().string(), {.transient = 17.0, .transient_strain = {}});
+  ASSERT_TRUE(row.average) << row.note;
+  EXPECT_EQ(row.average->kind, AverageBlocks::HalfPeriods);
+  EXPECT_EQ(row.average->blocks, 3);
+  EXPECT_NEAR(row.average->window_start, 17.0, 1e-9);
+  EXPECT_EQ(row.period_means.size(), 10u);
 }
 
 TEST(SweepSummary, ThePressurePartIsAveragedOverTheSameWindow) {
