@@ -1,6 +1,7 @@
 #!/usr/bin/python3
 """The paper's Figs. 2-3, 5 and 9 from one magsph run with a chain in a rotating field:
-eta(t)/eta0 (eq. 11) with its average over whole field periods after the transient, and the
+eta(t)/eta0 (eq. 11) with its average over whole field periods after the transient (over
+whole half periods when fewer than two periods fit, as magsph sweep's summary does), and the
 chain angle theta(t) against the field angle, over time in field periods. --periods N draws
 only the last N whole field periods. --mark-orientations marks (black dots, numbered) the
 instants where chain 0 is vertical (theta = pi/2 mod pi) or horizontal (theta = 0 mod pi), as
@@ -28,10 +29,16 @@ from magsph_csv import columns, fail, field_omega, read_table, save, whole_perio
 
 def period_average(t, eta, period, transient):
     """Mean of eta over the whole periods after the transient, counted back from the end, and
-    the standard error of the period means (as magsph sweep's summary computes it)."""
-    n = int((t[-1] - t[0] - transient) // period)
-    if n < 2:
+    the standard error of the period means, as magsph sweep's summary computes it: with fewer
+    than two whole periods, over whole half periods (the forcing repeats every half period);
+    None with fewer than two of those. Returns (mean, error, window start, block length)."""
+    for block in (period, period / 2):
+        n = int((t[-1] - t[0] - transient) // block)
+        if n >= 2:
+            break
+    else:
         return None
+    period = block
     start = t[-1] - n * period
     blocks = []
     for k in range(n):
@@ -42,7 +49,7 @@ def period_average(t, eta, period, transient):
     mean = sum(window) / len(window)
     bm = sum(blocks) / n
     err = math.sqrt(sum((b - bm) ** 2 for b in blocks) / (n - 1) / n)
-    return mean, err, start
+    return mean, err, start, period
 
 
 def orientation_instants(tc, theta, period):
@@ -137,12 +144,13 @@ def main():
     if period:
         avg = period_average(t, eta, period, args.transient if args.transient is not None else period)
         if avg:
-            mean, err, start = avg
+            mean, err, start, block = avg
+            blocks = "periods" if block == period else "half periods"
             ax.axhline(mean, color="C3", lw=1.0, ls="--",
-                       label=rf"mean over periods: {mean:.3f} $\pm$ {err:.3f}")
+                       label=rf"mean over {blocks}: {mean:.3f} $\pm$ {err:.3f}")
             if start >= span[0]:
                 ax.axvline(start / scale, color="0.7", lw=0.6, ls=":")
-            print(f"eta/eta0 = {mean:.4f} +- {err:.4f} (whole periods after t = {start:.1f})")
+            print(f"eta/eta0 = {mean:.4f} +- {err:.4f} (whole {blocks} after t = {start:.1f})")
     planes_path = os.path.join(args.run_dir, "stress_planes.csv")
     if os.path.exists(planes_path):
         planes = read_table(planes_path)
@@ -165,8 +173,9 @@ def main():
                 else:
                     pres = period_average(tp, pressure, period, transient)
                     print(f"stress parts: viscous {visc[0]:.4f} +- {visc[1]:.4f}, pressure "
-                          f"{pres[0]:.4f} +- {pres[1]:.4f} [eta0 gamma_dot] (whole periods "
-                          f"after t = {start:.1f})")
+                          f"{pres[0]:.4f} +- {pres[1]:.4f} [eta0 gamma_dot] (whole "
+                          f"{'periods' if visc[3] == period else 'half periods'} after "
+                          f"t = {start:.1f})")
     if args.mark_orientations:
         mark_orientations(ax, args.run_dir, series, chains, t, eta, span, period, scale)
     ax.set_ylabel(r"$\eta/\eta_0$")

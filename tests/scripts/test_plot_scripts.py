@@ -67,6 +67,16 @@ def checks(tmp):
     check(abs(float(words[0]) - 0.9) < 5e-4 and float(words[2]) < 5e-4,
           f"period average of 0.9 + 0.3 cos 2wt: {out.strip()}")
     check(os.path.exists(os.path.join(tmp, "r.pdf")), "PNG and PDF written")
+    # 1.5 periods after a transient of 2.5: three half periods, each a whole oscillation of
+    # cos 2wt, so the mean is 0.9 again (over periods it would not be averaged at all). 600
+    # samples in the window: a sample more or less at its ends moves the mean by 0.3/600.
+    period = 2 * math.pi / OMEGA
+    out = run("plot_rheology.py", one, "--transient", repr(2.5 * period), "--output",
+              os.path.join(tmp, "h.png"))
+    words = out.split("eta/eta0 = ")[1].split()
+    check(abs(float(words[0]) - 0.9) < 1e-3 and float(words[2]) < 1e-3
+          and f"whole half periods after t = {2.5 * period:.1f}" in out,
+          f"half-period average with 1.5 periods after the transient: {out.strip()}")
     # The stress parts of stress_planes.csv: viscous 0.8 + 0.1 cos 2wt, pressure 0.1, averaged
     # over the same whole periods; a NaN (every plane blocked) in the window stops the average.
     def write_planes(nan_every):
