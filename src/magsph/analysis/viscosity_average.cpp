@@ -25,6 +25,8 @@ ViscosityAverage average_viscosity(std::span<const double> t, std::span<const do
         fmt::format("average_viscosity: {} times for {} values", t.size(), y.size()));
   if (options.period < 0.0 || options.transient.value_or(0.0) < 0.0)
     throw std::invalid_argument("average_viscosity: period and transient must be >= 0");
+  if (options.last_periods.value_or(2) < 2)
+    throw std::invalid_argument("average_viscosity: last_periods must be >= 2");
   if (t.size() < 2)
     throw AnalysisError(fmt::format("a series of {} samples is too short to average", t.size()));
   const double t0 = t.front(), t_end = t.back(), span = t_end - t0;
@@ -50,9 +52,13 @@ ViscosityAverage average_viscosity(std::span<const double> t, std::span<const do
   const int periods = fitting(period), halves = fitting(0.5 * period);
   double length = 0.0; // of one block
   if (periods >= 2) {
-    r.blocks = periods;
+    r.blocks = std::min(periods, options.last_periods.value_or(periods));
     length = period;
-    r.method = fmt::format("{} whole field periods of {:.6g} [T]", periods, period);
+    r.method = fmt::format("{} whole field periods of {:.6g} [T]{}", r.blocks, period,
+                           r.blocks < periods ? fmt::format(" (the last {} of {} after the "
+                                                            "transient)",
+                                                            r.blocks, periods)
+                                              : std::string());
   } else if (halves >= 2) {
     r.blocks = halves;
     r.kind = AverageBlocks::HalfPeriods;

@@ -5,11 +5,11 @@
 /// choices).
 ///
 /// With a field period P, the window is the largest whole number n of periods that fits after
-/// the transient, counted back from the last sample: (t_last - n P, t_last]. Each period is
-/// one block. The mean is the plain mean of the samples in the window: the series is sampled
-/// on a fixed step schedule (output.every), so it equals the time average to within one
-/// sample spacing (only a run's last sample may be off the schedule). The error is the
-/// standard error of the mean of the n block means b_k,
+/// the transient (or AverageOptions::last_periods, if fewer), counted back from the last
+/// sample: (t_last - n P, t_last]. Each period is one block. The mean is the plain mean of the
+/// samples in the window: the series is sampled on a fixed step schedule (output.every), so it
+/// equals the time average to within one sample spacing (only a run's last sample may be off the
+/// schedule). The error is the standard error of the mean of the n block means b_k,
 ///   error = s_b / sqrt(n),  s_b^2 = sum_k (b_k - mean(b))^2 / (n - 1),
 /// which is the same number as the population standard deviation of the b_k over sqrt(n - 1).
 /// It needs n >= 2. With fewer whole periods the blocks are whole half periods, counted back
@@ -58,6 +58,9 @@ struct AverageOptions {
   double period = 0.0; ///< [T] field period 2 pi / omega_H; 0: none
   /// [T] discarded from the start of the series; default: one period, or 25% of the run
   std::optional<double> transient;
+  /// At most this many whole periods, the last ones (>= 2); default: all that fit. Runs of
+  /// different lengths then average over the same number of periods, the latest.
+  std::optional<int> last_periods;
 };
 
 struct ViscosityAverage {

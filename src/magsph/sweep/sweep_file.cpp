@@ -234,6 +234,7 @@ SweepFile parse_sweep_file(std::string_view text, const std::string& path) {
   Section summary = r.section("summary");
   s.summary.transient = summary.optional<double>("transient", non_negative());
   s.summary.transient_strain = summary.optional<double>("transient_strain", non_negative());
+  s.summary.last_periods = summary.optional<int>("last_periods", in_range(2, 1000000));
   summary.reject_unknown_keys();
   r.reject_unknown_keys();
   if (const auto* t = root.get_as<toml::table>("set"))

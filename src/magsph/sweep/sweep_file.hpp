@@ -44,6 +44,8 @@ struct SummaryOptions {
   std::optional<double> transient; ///< [T]; default: one field period, else 25% of the run
   /// A shear strain gamma_dot t also discarded: the transient is at least this / gamma_dot.
   std::optional<double> transient_strain;
+  /// Average over at most this many whole field periods, the last ones (>= 2).
+  std::optional<int> last_periods;
 };
 
 struct SweepFile {

@@ -93,12 +93,14 @@ SweepRow summarise_run(const std::string& dir, const SummaryOptions& options) {
       transient = std::max(transient.value_or(default_transient),
                            *options.transient_strain / std::abs(row.shear_rate));
     }
-    row.average = average_viscosity(s.t, s.eta, {.period = row.period, .transient = transient});
+    row.average = average_viscosity(
+        s.t, s.eta,
+        {.period = row.period, .transient = transient, .last_periods = options.last_periods});
     row.pressure_part = mean_pressure_part(d / "stress_planes.csv", row.average->window_start,
                                            row.average->window_end);
     if (row.period > 0.0) {
-      const ViscosityAverage all =
-          average_viscosity(s.t, s.eta, {.period = row.period, .transient = 0.0});
+      const ViscosityAverage all = average_viscosity(
+          s.t, s.eta, {.period = row.period, .transient = 0.0, .last_periods = {}});
       if (all.kind == AverageBlocks::Periods)
         row.period_means = all.block_means;
     }

@@ -36,7 +36,8 @@ TEST(ViscosityAverage, SineAveragesToItsOffsetOverWholePeriods) {
   const Series s = sample(period / 20, 18.7, [&](double t) {
     return 1.25 + 0.5 * std::sin(2 * pi * t / period + 0.3);
   });
-  const ViscosityAverage a = average_viscosity(s.t, s.y, {.period = period, .transient = {}});
+  const ViscosityAverage a =
+      average_viscosity(s.t, s.y, {.period = period, .transient = {}, .last_periods = {}});
   EXPECT_EQ(a.kind, AverageBlocks::Periods);
   EXPECT_EQ(a.blocks, 8); // (18.7 - 2) / 2 = 8.35 periods after the default transient
   EXPECT_NEAR(a.mean, 1.25, 1e-12);
@@ -52,26 +53,52 @@ TEST(ViscosityAverage, TransientIsExcluded) {
   const double period = 1.0;
   const auto f = [&](double t) { return t < 3.0 ? 50.0 : 2.0 + std::cos(2 * pi * t / period); };
   const Series s = sample(0.05, 10.0, f);
-  const ViscosityAverage a = average_viscosity(s.t, s.y, {.period = period, .transient = 3.0});
+  const ViscosityAverage a =
+      average_viscosity(s.t, s.y, {.period = period, .transient = 3.0, .last_periods = {}});
   EXPECT_EQ(a.blocks, 7);
   EXPECT_NEAR(a.mean, 2.0, 1e-12);
   EXPECT_GE(a.window_start, 3.0);
   EXPECT_LE(a.max, 3.0 + 1e-12);
   // The default transient (one period) keeps the start-up: the mean is pulled up.
-  EXPECT_GT(average_viscosity(s.t, s.y, {.period = period, .transient = {}}).mean, 2.5);
+  EXPECT_GT(
+      average_viscosity(s.t, s.y, {.period = period, .transient = {}, .last_periods = {}}).mean,
+      2.5);
 }
 
 TEST(ViscosityAverage, BlockMeansFollowAClimbPeriodByPeriod) {
   // A sine on a ramp 0.1 t: period k (t in (k, k + 1]) averages to 1 + 0.1 (k + 1/2), so the
   // block means show the climb the overall mean and its error bar hide.
   const Series s = sample(0.01, 6.0, [](double t) { return 1.0 + 0.1 * t + std::sin(2 * pi * t); });
-  const ViscosityAverage a = average_viscosity(s.t, s.y, {.period = 1.0, .transient = 2.0});
+  const ViscosityAverage a =
+      average_viscosity(s.t, s.y, {.period = 1.0, .transient = 2.0, .last_periods = {}});
   ASSERT_EQ(a.block_means.size(), 4u);
   for (std::size_t k = 0; k < 4; ++k) // block k is period k + 2; a sample every 0.01
     EXPECT_NEAR(a.block_means[k], 1.0 + 0.1 * (static_cast<double>(k) + 2.5), 2e-3) << k;
-  const ViscosityAverage all = average_viscosity(s.t, s.y, {.period = 1.0, .transient = 0.0});
+  const ViscosityAverage all =
+      average_viscosity(s.t, s.y, {.period = 1.0, .transient = 0.0, .last_periods = {}});
   ASSERT_EQ(all.block_means.size(), 6u);
   EXPECT_DOUBLE_EQ(all.block_means[5], a.block_means[3]);
+}
+
+TEST(ViscosityAverage, LastPeriodsKeepsOnlyTheLatestPeriods) {
+  // The ramp of the climb test over 6 periods after a transient of 2: with last_periods = 2
+  // the window is the last two, (6, 8], and the climb before them is left out.
+  const Series s = sample(0.01, 8.0, [](double t) { return 1.0 + 0.1 * t + std::sin(2 * pi * t); });
+  const ViscosityAverage a =
+      average_viscosity(s.t, s.y, {.period = 1.0, .transient = 2.0, .last_periods = 2});
+  EXPECT_EQ(a.kind, AverageBlocks::Periods);
+  EXPECT_EQ(a.blocks, 2);
+  EXPECT_NEAR(a.window_start, 6.0, 1e-12);
+  EXPECT_NEAR(a.mean, 1.7, 2e-3);
+  EXPECT_NE(a.method.find("the last 2 of 6 after the transient"), std::string::npos) << a.method;
+  // More than fit: all that fit, as without the option.
+  const ViscosityAverage all =
+      average_viscosity(s.t, s.y, {.period = 1.0, .transient = 2.0, .last_periods = 9});
+  EXPECT_EQ(all.blocks, 6);
+  EXPECT_EQ(all.method.find("the last"), std::string::npos) << all.method;
+  EXPECT_THROW(
+      (void)average_viscosity(s.t, s.y, {.period = 1.0, .transient = 2.0, .last_periods = 1}),
+      std::invalid_argument);
 }
 
 TEST(ViscosityAverage, WithoutAPeriodEightEqualBlocksAfterAQuarterOfTheRun) {
@@ -93,7 +120,8 @@ TEST(ViscosityAverage, FewerThanTwoWholePeriodsFallsBackToHalfPeriods) {
   const double period = 1.0;
   const Series s =
       sample(0.005, 2.5, [&](double t) { return 0.8 + std::cos(4 * pi * t / period); });
-  const ViscosityAverage a = average_viscosity(s.t, s.y, {.period = period, .transient = {}});
+  const ViscosityAverage a =
+      average_viscosity(s.t, s.y, {.period = period, .transient = {}, .last_periods = {}});
   EXPECT_EQ(a.kind, AverageBlocks::HalfPeriods);
   EXPECT_STREQ(to_string(a.kind), "half_periods");
   EXPECT_EQ(a.blocks, 3);
@@ -107,7 +135,7 @@ TEST(ViscosityAverage, FewerThanTwoWholePeriodsFallsBackToHalfPeriods) {
   // the transient hold two half periods, (1.3, 2.3].
   const Series longer = sample(0.005, 2.3, [](double t) { return t; });
   const ViscosityAverage b =
-      average_viscosity(longer.t, longer.y, {.period = 1.0, .transient = {}});
+      average_viscosity(longer.t, longer.y, {.period = 1.0, .transient = {}, .last_periods = {}});
   EXPECT_EQ(b.kind, AverageBlocks::HalfPeriods);
   ASSERT_EQ(b.block_means.size(), 2u);
   EXPECT_NEAR(b.window_start, 1.3, 1e-12);
@@ -117,7 +145,8 @@ TEST(ViscosityAverage, FewerThanTwoWholePeriodsFallsBackToHalfPeriods) {
 
 TEST(ViscosityAverage, FewerThanTwoHalfPeriodsFallsBackToEqualBlocks) {
   const Series s = sample(0.01, 1.8, [](double t) { return 1.0 + 0.1 * t; });
-  const ViscosityAverage a = average_viscosity(s.t, s.y, {.period = 1.0, .transient = {}});
+  const ViscosityAverage a =
+      average_viscosity(s.t, s.y, {.period = 1.0, .transient = {}, .last_periods = {}});
   EXPECT_EQ(a.kind, AverageBlocks::Equal); // 0.8 periods after the one-period transient
   EXPECT_STREQ(to_string(a.kind), "equal_blocks");
   EXPECT_EQ(a.blocks, kFallbackBlocks);
@@ -138,7 +167,8 @@ TEST(ViscosityAverage, ErrorBarOfWhiteNoiseMatchesTheSpreadOfTheMean) {
   std::size_t samples = 0;
   for (int r = 0; r < kReplicas; ++r) {
     const Series s = sample(1.0, 7999.0, [&](double) { return noise(rng); });
-    const ViscosityAverage a = average_viscosity(s.t, s.y, {.period = period, .transient = {}});
+    const ViscosityAverage a =
+        average_viscosity(s.t, s.y, {.period = period, .transient = {}, .last_periods = {}});
     ASSERT_EQ(a.blocks, 8);
     samples = a.samples;
     sum_error += a.error;
@@ -167,7 +197,7 @@ TEST(ViscosityAverage, TooShortSeriesIsAClearError) {
     EXPECT_NE(std::string(e.what()).find("holds no sample"), std::string::npos) << e.what();
   }
   try {
-    (void)average_viscosity(s.t, s.y, {.period = 0.0, .transient = 5.0});
+    (void)average_viscosity(s.t, s.y, {.period = 0.0, .transient = 5.0, .last_periods = {}});
     ADD_FAILURE() << "no AnalysisError";
   } catch (const AnalysisError& e) {
     EXPECT_NE(std::string(e.what()).find("not shorter than the series"), std::string::npos)

@@ -68,6 +68,20 @@ threads_per_run = 2
             (std::vector<std::string>{"fluid.eta0=1.0", "flow.shear_rate=2", "run.threads=2"}));
 }
 
+TEST(SweepFile, TheSummaryTableIsRead) {
+  TempDir dir;
+  const SweepFile s = read_sweep_file(write_sweep(dir.path(), R"(base = "base.toml"
+[parameters]
+"fluid.eta0" = [0.5]
+[summary]
+transient = 1628.6
+last_periods = 2
+)"));
+  EXPECT_EQ(s.summary.transient, 1628.6);
+  EXPECT_FALSE(s.summary.transient_strain);
+  EXPECT_EQ(s.summary.last_periods, 2);
+}
+
 TEST(SweepFile, TheEndTimeIsNotPartOfARunsName) {
   // Raising a run's end time makes it longer, not another run: same name, same directory.
   TempDir dir;
@@ -156,6 +170,7 @@ threads_per_run = 0
 [summary]
 transient = -1
 transient_strain = -20
+last_periods = 1
 )");
   const auto issues = issues_of(path);
   const auto has = [&](const std::string& text) {
@@ -177,7 +192,8 @@ transient_strain = -20
   EXPECT_TRUE(has("sweep.toml:13:14: parameters.fluid.dx: expected a list of values"));
   EXPECT_TRUE(has("sweep.toml:15:13: summary.transient: must be >= 0 (got -1)"));
   EXPECT_TRUE(has("sweep.toml:16:20: summary.transient_strain: must be >= 0 (got -20)"));
-  EXPECT_EQ(issues.size(), 11u) << ::testing::PrintToString(issues);
+  EXPECT_TRUE(has("sweep.toml:17:16: summary.last_periods: must be in [2, 1000000] (got 1)"));
+  EXPECT_EQ(issues.size(), 12u) << ::testing::PrintToString(issues);
 }
 
 TEST(SweepFile, MissingBaseAndSyntaxErrors) {

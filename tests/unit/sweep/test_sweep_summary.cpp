@@ -57,9 +57,11 @@ TEST(SweepSummary, AveragesOverWholeFieldPeriodsOfTheRunsField) {
 TEST(SweepSummary, JoiningIsNotABreakupAndUnfinishedRunsHaveNoAverage) {
   TempDir dir;
   write_run(dir, false);
-  EXPECT_FALSE(
-      summarise_run(dir.path().string(), {.transient = 4.0, .transient_strain = {}}).broken);
-  EXPECT_EQ(summarise_run(dir.path().string(), {.transient = 4.0, .transient_strain = {}})
+  EXPECT_FALSE(summarise_run(dir.path().string(),
+                             {.transient = 4.0, .transient_strain = {}, .last_periods = {}})
+                   .broken);
+  EXPECT_EQ(summarise_run(dir.path().string(),
+                          {.transient = 4.0, .transient_strain = {}, .last_periods = {}})
                 .average->blocks,
             8);
   std::ofstream(dir.file("run.toml")) << "status = \"interrupted\"\n";
@@ -78,16 +80,24 @@ TEST(SweepSummary, ATransientStrainDiscardsMoreAndThePeriodMeansShowTheClimb) {
   ASSERT_TRUE(plain.average) << plain.note;
   EXPECT_EQ(plain.average->blocks, 9);
   // A strain of 3 at gamma_dot = 0.5 is 6 T, three periods: 7 periods are left.
-  const SweepRow strained =
-      summarise_run(dir.path().string(), {.transient = {}, .transient_strain = 3.0});
+  const SweepRow strained = summarise_run(
+      dir.path().string(), {.transient = {}, .transient_strain = 3.0, .last_periods = {}});
   ASSERT_TRUE(strained.average) << strained.note;
   EXPECT_NEAR(strained.average->transient, 6.0, 1e-12);
   EXPECT_EQ(strained.average->blocks, 7);
   EXPECT_GT(strained.average->mean, plain.average->mean + 0.019); // later, higher data only
   // A strain shorter than the given transient leaves it as it is.
-  EXPECT_EQ(summarise_run(dir.path().string(), {.transient = 8.0, .transient_strain = 1.0})
+  EXPECT_EQ(summarise_run(dir.path().string(),
+                          {.transient = 8.0, .transient_strain = 1.0, .last_periods = {}})
                 .average->blocks,
             6);
+  // last_periods: the same runs averaged over their last two periods only.
+  const SweepRow last = summarise_run(
+      dir.path().string(), {.transient = {}, .transient_strain = 3.0, .last_periods = 2});
+  ASSERT_TRUE(last.average) << last.note;
+  EXPECT_EQ(last.average->blocks, 2);
+  EXPECT_NEAR(last.average->window_start, 16.0, 1e-9);
+  EXPECT_GT(last.average->mean, strained.average->mean + 0.049); // 2.5 periods later on average
   ASSERT_EQ(strained.period_means.size(), 10u); // every whole period, the transient included
   for (std::size_t k = 1; k < 10; ++k)
     EXPECT_NEAR(strained.period_means[k] - strained.period_means[k - 1], 0.02, 1e-9) << k;
@@ -98,8 +108,8 @@ TEST(SweepSummary, FewerThanTwoPeriodsAfterTheTransientAreAveragedOverHalfPeriod
   write_run(dir, false);
   // 1.5 periods of 2 T after a transient of 17 T: three half periods; the period means are
   // those of the whole run, as before.
-  const SweepRow row =
-      summarise_run(dir.path().string(), {.transient = 17.0, .transient_strain = {}});
+  const SweepRow row = summarise_run(
+      dir.path().string(), {.transient = 17.0, .transient_strain = {}, .last_periods = {}});
   ASSERT_TRUE(row.average) << row.note;
   EXPECT_EQ(row.average->kind, AverageBlocks::HalfPeriods);
   EXPECT_EQ(row.average->blocks, 3);
