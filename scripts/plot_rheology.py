@@ -31,25 +31,25 @@ def period_average(t, eta, period, transient):
     """Mean of eta over the whole periods after the transient, counted back from the end, and
     the standard error of the period means, as magsph sweep's summary computes it: with fewer
     than two whole periods, over whole half periods (the forcing repeats every half period);
-    None with fewer than two of those. Returns (mean, error, window start, block length)."""
-    for block in (period, period / 2):
+    None with fewer than two of those. Returns (mean, error, window start, "periods" or "half
+    periods")."""
+    for block, word in ((period, "periods"), (period / 2, "half periods")):
         n = int((t[-1] - t[0] - transient) // block)
         if n >= 2:
             break
     else:
         return None
-    period = block
-    start = t[-1] - n * period
+    start = t[-1] - n * block
     blocks = []
     for k in range(n):
-        lo, hi = start + k * period, start + (k + 1) * period
+        lo, hi = start + k * block, start + (k + 1) * block
         vals = [e for ti, e in zip(t, eta) if lo < ti <= hi]
         blocks.append(sum(vals) / len(vals))
     window = [e for ti, e in zip(t, eta) if ti > start]
     mean = sum(window) / len(window)
     bm = sum(blocks) / n
     err = math.sqrt(sum((b - bm) ** 2 for b in blocks) / (n - 1) / n)
-    return mean, err, start, period
+    return mean, err, start, word
 
 
 def orientation_instants(tc, theta, period):
@@ -144,8 +144,7 @@ def main():
     if period:
         avg = period_average(t, eta, period, args.transient if args.transient is not None else period)
         if avg:
-            mean, err, start, block = avg
-            blocks = "periods" if block == period else "half periods"
+            mean, err, start, blocks = avg
             ax.axhline(mean, color="C3", lw=1.0, ls="--",
                        label=rf"mean over {blocks}: {mean:.3f} $\pm$ {err:.3f}")
             if start >= span[0]:
@@ -173,9 +172,8 @@ def main():
                 else:
                     pres = period_average(tp, pressure, period, transient)
                     print(f"stress parts: viscous {visc[0]:.4f} +- {visc[1]:.4f}, pressure "
-                          f"{pres[0]:.4f} +- {pres[1]:.4f} [eta0 gamma_dot] (whole "
-                          f"{'periods' if visc[3] == period else 'half periods'} after "
-                          f"t = {start:.1f})")
+                          f"{pres[0]:.4f} +- {pres[1]:.4f} [eta0 gamma_dot] (whole {visc[3]} "
+                          f"after t = {start:.1f})")
     if args.mark_orientations:
         mark_orientations(ax, args.run_dir, series, chains, t, eta, span, period, scale)
     ax.set_ylabel(r"$\eta/\eta_0$")
