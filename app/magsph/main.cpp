@@ -110,9 +110,12 @@ int cmd_check(const std::string& config, const std::vector<std::string>& sets) {
   return 0;
 }
 
-int cmd_bench(long particles, int steps, int threads, const std::string& json, bool isotropic) {
+int cmd_bench(long particles, int steps, int threads, const std::string& json, bool isotropic,
+              bool continuity) {
   SimulationParams p = reference_params(particles, threads);
   p.fluid.isotropic_viscosity = isotropic;
+  if (continuity)
+    p.fluid.density = FluidParams::Density::Continuity;
   const DerivedQuantities q = derive(p);
   Simulation sim(p, reference_state(p, q, 0.0));
   sim.advance(3); // warm-up
@@ -138,6 +141,9 @@ int cmd_bench(long particles, int steps, int threads, const std::string& json, b
   fmt::print("  threads                 {}\n", sim.threads());
   if (isotropic)
     fmt::print("  viscous term            isotropic (fluid.isotropic_viscosity)\n");
+  fmt::print("  density                 {}\n",
+             continuity ? "by continuity, one pair pass a step (fluid.density)"
+                        : "summed, two pair passes a step");
   fmt::print("  steps timed             {} (list rebuilt {} times)\n", steps,
              sim.neighbours().builds() - builds0);
   fmt::print("  neighbours per particle {:.1f} within r_cut ({:.1f} half-list entries with skin)\n",
@@ -150,11 +156,12 @@ int cmd_bench(long particles, int steps, int threads, const std::string& json, b
         json,
         fmt::format("{{\"particles\": {}, \"side\": {}, \"dx\": {}, \"r_cut\": {}, "
                     "\"skin\": {}, \"dt\": {:.9g}, \"threads\": {}, \"steps\": {}, "
+                    "\"density\": \"{}\", "
                     "\"neighbours_per_particle\": {:.2f}, \"wall_seconds\": {:.4f}, "
                     "\"particle_steps_per_second\": {:.6g}, \"bytes_per_particle\": {:.1f}}}\n",
                     sim.particles().size(), std::lround(std::cbrt(np)), p.fluid.dx, q.r_cut,
                     p.neighbour.skin_over_dx * p.fluid.dx, sim.dt(), sim.threads(), steps,
-                    neighbours, wall, rate, bytes));
+                    continuity ? "continuity" : "summation", neighbours, wall, rate, bytes));
   return 0;
 }
 
@@ -233,6 +240,9 @@ int main(int argc, char** argv) {
   bool bench_isotropic = false;
   bench->add_flag("--isotropic-viscosity", bench_isotropic,
                   "time the fluid with fluid.isotropic_viscosity = true");
+  bool bench_continuity = false;
+  bench->add_flag("--continuity", bench_continuity,
+                  "time the fluid with fluid.density = \"continuity\" (one pair pass a step)");
   std::string bench_case = "fluid";
   bench
       ->add_option("--case", bench_case,
@@ -267,8 +277,9 @@ int main(int argc, char** argv) {
     if (*sweep)
       return cmd_sweep(sweep_file, jobs, dry_run);
     if (*bench)
-      return bench_case == "chain" ? cmd_bench_chain(steps, threads)
-                                   : cmd_bench(particles, steps, threads, json, bench_isotropic);
+      return bench_case == "chain"
+                 ? cmd_bench_chain(steps, threads)
+                 : cmd_bench(particles, steps, threads, json, bench_isotropic, bench_continuity);
   } catch (const ConfigError& e) {
     std::cerr << "error: " << e.what() << '\n';
     return 2;

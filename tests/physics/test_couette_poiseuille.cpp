@@ -3,8 +3,9 @@
 // Couette: walls at z = 0 and Lz move at -U and +U from t = 0; the fluid starts at rest.
 //   u(z,t) = U (2 z/Lz - 1) + U sum_{n even} 4/(n pi) sin(n pi z/Lz) exp(-n^2 pi^2 nu t/Lz^2).
 // Poiseuille: still walls, body force g along x: u(z) = g z (Lz - z) / (2 nu).
-// Resolution Lz/dx = 20 (the minimum); Mach number 0.1. Each with the paper's fluid
-// and with particle shifting (fluid.shifting = 1), to the same tolerances.
+// Resolution Lz/dx = 20; Mach number 0.1. Each with the paper's fluid, with particle shifting
+// (fluid.shifting = 0.1) and with the density by continuity (fluid.density = "continuity"), to
+// the same tolerances.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -51,16 +52,27 @@ template <class Exact> double linf_error(const Simulation& sim, Exact exact) {
   return worst;
 }
 
-class CouetteFlow : public ::testing::TestWithParam<double> {};
-class PoiseuilleFlow : public ::testing::TestWithParam<double> {};
+/// The fluid variant a case runs with.
+struct Variant {
+  double shifting = 0.0;
+  bool continuity = false;
+};
+void apply(const Variant& v, SimulationParams& p) {
+  p.fluid.shifting = v.shifting;
+  if (v.continuity)
+    p.fluid.density = FluidParams::Density::Continuity;
+}
 
-std::string tag(double shifting) {
-  return shifting > 0.0 ? "_shifted" : "";
+class CouetteFlow : public ::testing::TestWithParam<Variant> {};
+class PoiseuilleFlow : public ::testing::TestWithParam<Variant> {};
+
+std::string tag(const Variant& v) {
+  return v.shifting > 0.0 ? "_shifted" : (v.continuity ? "_continuity" : "");
 }
 
 TEST_P(CouetteFlow, StartUpAndSteadyStateMatchTheSeriesSolution) {
   SimulationParams p = channel();
-  p.fluid.shifting = GetParam();
+  apply(GetParam(), p);
   const double u = 1.0;
   p.flow.shear_rate = 2.0 * u / p.box.lz;
   Simulation sim(p);
@@ -110,7 +122,7 @@ TEST_P(CouetteFlow, StartUpAndSteadyStateMatchTheSeriesSolution) {
 
 TEST_P(PoiseuilleFlow, SteadyMaximumVelocityMatchesTheAnalyticValue) {
   SimulationParams p = channel();
-  p.fluid.shifting = GetParam();
+  apply(GetParam(), p);
   const double nu = p.fluid.eta0 / p.fluid.rho0;
   const double u_max = 1.0;
   p.flow.body_force = {8.0 * nu * u_max / (p.box.lz * p.box.lz), 0.0, 0.0};
@@ -133,12 +145,13 @@ TEST_P(PoiseuilleFlow, SteadyMaximumVelocityMatchesTheAnalyticValue) {
   EXPECT_LT(worst / u_max, 0.02);
 }
 
-std::string shifting_name(const ::testing::TestParamInfo<double>& info) {
-  return info.param > 0.0 ? "Shifting" : "Paper";
+std::string variant_name(const ::testing::TestParamInfo<Variant>& info) {
+  return info.param.shifting > 0.0 ? "Shifting" : (info.param.continuity ? "Continuity" : "Paper");
 }
 
-INSTANTIATE_TEST_SUITE_P(Fluid, CouetteFlow, ::testing::Values(0.0, 0.1), shifting_name);
-INSTANTIATE_TEST_SUITE_P(Fluid, PoiseuilleFlow, ::testing::Values(0.0, 0.1), shifting_name);
+const auto kVariants = ::testing::Values(Variant{}, Variant{0.1, false}, Variant{0.0, true});
+INSTANTIATE_TEST_SUITE_P(Fluid, CouetteFlow, kVariants, variant_name);
+INSTANTIATE_TEST_SUITE_P(Fluid, PoiseuilleFlow, kVariants, variant_name);
 
 } // namespace
 } // namespace magsph

@@ -123,6 +123,23 @@ TEST_P(Restart, WithParticleShiftingStoppedAndResumedEqualsUninterrupted) {
   EXPECT_NE(read_text(root_ / "full" / "series.csv"), read_text(root_ / "plain" / "series.csv"));
 }
 
+TEST_P(Restart, WithDensityByContinuityStoppedAndResumedEqualsUninterrupted) {
+  // The fluid's densities are state: the checkpoint carries them, half a step ahead of x.
+  ASSERT_NO_FATAL_FAILURE(run_full_and_split({"fluid.density=\"continuity\""}));
+  expect_same_outputs("full", "split");
+  const LoadedCheckpoint a = read_checkpoint((root_ / "full").string());
+  const LoadedCheckpoint b = read_checkpoint((root_ / "split").string());
+  ASSERT_EQ(a.state.d.size(), a.state.x.size());
+  ASSERT_EQ(a.state.d.size(), b.state.d.size());
+  for (std::size_t i = 0; i < a.state.d.size(); ++i)
+    ASSERT_EQ(a.state.d[i], b.state.d[i]) << i;
+  // Not the run with summed densities, whose checkpoints hold none.
+  const JobResult plain = run_job(job("plain"));
+  ASSERT_FALSE(plain.interrupted);
+  EXPECT_TRUE(read_checkpoint((root_ / "plain").string()).state.d.empty());
+  EXPECT_NE(read_text(root_ / "full" / "series.csv"), read_text(root_ / "plain" / "series.csv"));
+}
+
 TEST_P(Restart, AResumedRunWithoutAStressFileStartsOneAtTheResumeStep) {
   // A run directory written before stress_planes.csv existed: the resumed run starts the file
   // and its rows are those of an uninterrupted run from there on.

@@ -209,6 +209,14 @@ SimulationParams read_params(ConfigReader& reader) {
   f.no_slip_rigid = fluid.get("no_slip_rigid", f.no_slip_rigid);
   f.body_background_pressure = fluid.get("body_background_pressure", f.body_background_pressure);
   f.shifting = fluid.get("shifting", f.shifting, in_range(0.0, 1.0));
+  f.density = fluid.one_of("density", f.density,
+                           {{"summation", FluidParams::Density::Summation},
+                            {"continuity", FluidParams::Density::Continuity}});
+  if (f.density == FluidParams::Density::Continuity && f.shifting > 0.0 &&
+      !fluid.failed("shifting"))
+    fluid.issue("density", "\"continuity\" cannot be combined with fluid.shifting > 0: a "
+                           "shift moves a particle without carrying its integrated density "
+                           "along (docs/MODEL.md, \"Density by continuity\")");
   fluid.reject_unknown_keys();
 
   Section flow = root.section("flow");
@@ -376,6 +384,10 @@ std::string to_toml(const SimulationParams& p) {
         "boundary particles of different bodies push with the fluid's rest pressure");
   w.key("shifting", p.fluid.shifting,
         "particle shifting: each step dr = -A h^2 grad C, A in [0, 1]; 0: off");
+  w.key("density",
+        std::string(p.fluid.density == FluidParams::Density::Continuity ? "\"continuity\""
+                                                                        : "\"summation\""),
+        "fluid number density: \"summation\" (summed each step) or \"continuity\"");
 
   w.table("flow");
   w.key("shear_rate", p.flow.shear_rate, "[T^-1] wall-driven shear rate (walls only)");

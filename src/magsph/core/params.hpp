@@ -60,6 +60,13 @@ struct FluidParams {
   /// arrangement uniform under stirring (docs/MODEL.md, "Particle shifting").
   /// 0: off, the paper's fluid.
   double shifting = 0.0;
+  /// How a fluid particle's number density is found: summed over its neighbours at every
+  /// step (eq. (1)'s d_i = sum_j W_ij, the paper's), or integrated by the continuity equation
+  /// dd_i/dt = sum_j (v_i - v_j) . grad_i W_ij from the force pass, one pair pass a step
+  /// instead of two (docs/MODEL.md, "Density by continuity"). Boundary particles' densities
+  /// are summed in either case.
+  enum class Density { Summation, Continuity };
+  Density density = Density::Summation;
 };
 
 /// Driving of the flow.

@@ -55,6 +55,8 @@ void write_checkpoint(const Simulation& sim, const std::string& dir,
     f.write_dataset("/particles/v", std::span<const Vec3>(s.v));
     f.write_dataset("/particles/a", std::span<const Vec3>(s.a));
     f.write_dataset("/particles/id", std::span<const std::int64_t>(s.id));
+    if (!s.d.empty()) // densities integrated by continuity
+      f.write_dataset("/particles/d", std::span<const double>(s.d));
     using B = DynamicState::Body;
     auto vec = [&](const char* name, auto get) {
       const auto data = column<Vec3>(s, get);
@@ -96,8 +98,11 @@ LoadedCheckpoint read_checkpoint_file(const std::string& path) {
   s.a = f.read_dataset<Vec3>("/particles/a");
   if (f.has("/particles/id")) // the slot order; absent in checkpoints of 2026-12-13 and before
     s.id = f.read_dataset<std::int64_t>("/particles/id");
+  if (f.has("/particles/d")) // only runs with fluid.density = "continuity" write it
+    s.d = f.read_dataset<double>("/particles/d");
   const auto n = static_cast<std::size_t>(f.read_attribute<std::int64_t>("/", "particles"));
-  if (s.x.size() != n || s.v.size() != n || s.a.size() != n || (!s.id.empty() && s.id.size() != n))
+  if (s.x.size() != n || s.v.size() != n || s.a.size() != n ||
+      (!s.id.empty() && s.id.size() != n) || (!s.d.empty() && s.d.size() != n))
     throw IoError(fmt::format("{}: particle arrays of the wrong length", path));
   const auto position = f.read_dataset<Vec3>("/bodies/position");
   const auto velocity = f.read_dataset<Vec3>("/bodies/velocity");

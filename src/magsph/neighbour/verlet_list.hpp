@@ -61,6 +61,11 @@ public:
   std::vector<std::uint32_t> row(std::size_t i) const;
   /// Number of fluid neighbours at the head of row i.
   std::size_t fluid_count(std::size_t i) const noexcept { return fluid_count_[i]; }
+  /// False when row i has no boundary neighbours; true when it may have some (its words hold
+  /// more than its fluid entries: boundary entries, or escapes), known without decoding it.
+  bool may_list_boundary(std::size_t i) const noexcept {
+    return offset_[i + 1] - offset_[i] > fluid_count_[i];
+  }
   /// The longest row.
   std::size_t max_row() const noexcept { return max_row_; }
   /// Whether the last build was given the kinds (otherwise every row is all "fluid").

@@ -35,6 +35,8 @@ Simulation::Simulation(const SimulationParams& params, InitialState state)
     x = box_.wrap(x);
   bodies_.place(store_, surfaces_, box_);
   scratch_.resize(resolve_threads(params_.threads), store_.size());
+  if (continuity())
+    rate_.resize(store_.size());
   if (params_.fluid.shifting > 0.0) {
     shift_.resize(store_.size());
     shift_scratch_.resize(scratch_.threads(), store_.size());
@@ -43,13 +45,23 @@ Simulation::Simulation(const SimulationParams& params, InitialState state)
   compute_forces(time_);
 }
 
+bool Simulation::continuity() const noexcept {
+  return params_.fluid.density == FluidParams::Density::Continuity;
+}
+
 void Simulation::compute_forces(double t) {
-  fluid_.compute_density(list_, store_, scratch_);
+  // By continuity the fluid's densities are state: only the first pass sums them.
+  if (continuity() && density_integrated_)
+    fluid_.compute_boundary_density(list_, store_, scratch_);
+  else
+    fluid_.compute_density(list_, store_, scratch_);
   // With shifting, grad C comes out of the same pass, from the positions and densities that
   // shift_fluid() moves the fluid by at the end of the step (nothing moves them in between).
   const SphFluid::ConcentrationOutput gradient{shift_, &shift_scratch_};
   fluid_.compute_forces(list_, surfaces_, store_, scratch_,
-                        params_.fluid.shifting > 0.0 ? &gradient : nullptr);
+                        params_.fluid.shifting > 0.0 ? &gradient : nullptr, rate_);
+  if (continuity())
+    advance_density();
   const Vec3 g = params_.flow.body_force;
   if (norm2(g) > 0.0) {
     const std::size_t n = store_.size();
@@ -60,6 +72,22 @@ void Simulation::compute_forces(double t) {
   }
   bodies_.gather(store_, derived_.mass);
   interactions_.add_forces(t, surfaces_, bodies_, box_);
+}
+
+void Simulation::advance_density() {
+  // Leapfrog, as velocity Verlet's two half kicks of d amount to: the pass at x(n) took
+  // d(n - 1/2) and gave dd/dt(n), so d(n + 1/2) = d(n - 1/2) + dt dd/dt(n); the first pass, at
+  // x(0) with the summed d(0), takes half a step.
+  const double step = density_integrated_ ? dt_ : 0.5 * dt_;
+  const std::size_t n = store_.size();
+  double* d = store_.d.data();
+  const double* rate = rate_.data();
+  const Kind* kind = store_.kind.data();
+#pragma omp parallel for schedule(static) num_threads(scratch_.threads())
+  for (std::size_t i = 0; i < n; ++i)
+    if (kind[i] == Kind::Fluid)
+      d[i] += step * rate[i];
+  density_integrated_ = true;
 }
 
 void Simulation::lubricate(double dt) {
@@ -189,6 +217,8 @@ DynamicState Simulation::dynamic_state() const {
   s.step = step_;
   s.x = store_.x, s.v = store_.v, s.a = store_.a;
   s.id = store_.id;
+  if (continuity())
+    s.d = store_.d;
   for (const RigidBody& b : bodies_.bodies()) {
     const Eigen::Quaterniond& q = b.orientation;
     s.bodies.push_back({b.position,
@@ -208,6 +238,14 @@ void Simulation::restore(const DynamicState& s) {
     throw SetupError(fmt::format("restore: the state has {} particles and {} bodies, the "
                                  "simulation {} and {}",
                                  s.x.size(), s.bodies.size(), store_.size(), bodies_.size()));
+  if (continuity() && s.d.size() != store_.size())
+    throw SetupError(fmt::format("restore: fluid.density = \"continuity\" needs the state's {} "
+                                 "densities, and it holds {} (a state written with summed "
+                                 "densities cannot continue by continuity)",
+                                 store_.size(), s.d.size()));
+  if (!continuity() && !s.d.empty())
+    throw SetupError("restore: the state holds densities integrated by continuity; it continues "
+                     "only with fluid.density = \"continuity\"");
   time_ = s.time;
   step_ = s.step;
   // The saved slot order (particle ids), then the arrays in that order.
@@ -227,6 +265,10 @@ void Simulation::restore(const DynamicState& s) {
     apply_order(order);
   }
   store_.x = s.x, store_.v = s.v, store_.a = s.a;
+  if (continuity()) {
+    store_.d = s.d;
+    density_integrated_ = true;
+  }
   auto bodies = bodies_.bodies();
   for (std::size_t k = 0; k < bodies.size(); ++k) {
     const DynamicState::Body& from = s.bodies[k];
@@ -242,8 +284,8 @@ void Simulation::restore(const DynamicState& s) {
 }
 
 std::size_t Simulation::bytes() const noexcept {
-  return store_.bytes() + list_.bytes() + scratch_.bytes() + shift_.capacity() * sizeof(Vec3) +
-         shift_scratch_.bytes();
+  return store_.bytes() + list_.bytes() + scratch_.bytes() + rate_.capacity() * sizeof(double) +
+         shift_.capacity() * sizeof(Vec3) + shift_scratch_.bytes();
 }
 
 } // namespace magsph

@@ -36,6 +36,9 @@ struct DynamicState {
   std::int64_t step = 0;
   std::vector<Vec3> x, v, a;    ///< every particle, in slot order
   std::vector<std::int64_t> id; ///< the particle id in each slot (empty: ids in slot order)
+  /// Number densities, with fluid.density = "continuity" only (where they are integrated, half
+  /// a step ahead of x, docs/MODEL.md "Density by continuity"); empty with summed densities.
+  std::vector<double> d;
   struct Body {
     Vec3 position, velocity, angular_velocity, angular_momentum, force, torque;
     std::array<double, 4> orientation{1.0, 0.0, 0.0, 0.0}; ///< unit quaternion (w, x, y, z)
@@ -99,6 +102,10 @@ private:
   /// Particle shifting (fluid.shifting > 0): every fluid particle moves by -A h^2 grad C_i,
   /// grad C from this step's force pass.
   void shift_fluid();
+  /// fluid.density = "continuity": whether the fluid's densities are integrated.
+  bool continuity() const noexcept;
+  /// Advances the fluid's densities by the rate of the force pass just done.
+  void advance_density();
   /// Moves the particle in slot order[s] to slot s, in the store and the bodies.
   void apply_order(std::span<const std::uint32_t> order);
   /// The walls' shear that the neighbour list's skin is measured against (none without walls).
@@ -115,8 +122,10 @@ private:
   SphFluid fluid_;
   VerletList list_;
   ThreadScratch scratch_;
-  std::vector<Vec3> shift_;     ///< grad C of the force pass (sized only with shifting on)
-  ThreadScratch shift_scratch_; ///< its helper-thread arrays (sized only with shifting on)
+  std::vector<double> rate_;        ///< dd/dt of the force pass (sized only with continuity)
+  bool density_integrated_ = false; ///< the fluid's d has been advanced by continuity
+  std::vector<Vec3> shift_;         ///< grad C of the force pass (sized only with shifting on)
+  ThreadScratch shift_scratch_;     ///< its helper-thread arrays (sized only with shifting on)
   double dt_ = 0.0;
   double time_ = 0.0;
   std::int64_t step_ = 0;

@@ -6,7 +6,8 @@
 /// with the viscous part weighted by 1 + w K4(e_ij) when the isotropic term is on. One
 /// function for the force pass's portable loop and its AVX-512 lanes' tests
 /// (pair_lanes.hpp), so that both are held to the same operations in the same order; the same
-/// for the pair term of the concentration gradient that particle shifting moves the fluid down.
+/// for the pair term of the concentration gradient that particle shifting moves the fluid down,
+/// and for the continuity equation's.
 
 #include <algorithm>
 #include <cmath>
@@ -58,6 +59,17 @@ inline ConcentrationPair concentration_pair_term(const FluidPairConstants& c, co
   const double inv_r = 1.0 / std::sqrt(r2);
   const double scale = c.kernel.derivative(r2 * inv_r) * inv_r;
   return {rij * (scale * inv_dj), rij * (scale * inv_di)};
+}
+
+/// The continuity equation's pair term (docs/MODEL.md, "Density by continuity") for
+/// d = x_i - x_j before the minimum image and u = v_i - v_j: (r_ij . u) W'(r) / r, what the pair
+/// adds to dd_i/dt and, the same, to dd_j/dt. Zero beyond the cut-off and for a coincident pair.
+inline double continuity_pair_term(const FluidPairConstants& c, const Vec3 d,
+                                   const Vec3 u) noexcept {
+  const Vec3 rij = c.box.min_image(d);
+  const double r2 = std::max(norm2(rij), c.r2_floor);
+  const double inv_r = 1.0 / std::sqrt(r2);
+  return dot(rij, u) * c.kernel.derivative(r2 * inv_r) * inv_r;
 }
 
 } // namespace magsph

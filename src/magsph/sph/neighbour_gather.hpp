@@ -18,9 +18,11 @@
 
 #if defined(__AVX512F__) && defined(__AVX512VL__)
 // GCC 12's _mm512_undefined_pd(), inside the unpack and insert intrinsics, trips
-// -Wmaybe-uninitialized at the intrinsics' own lines (a false positive).
+// -Wmaybe-uninitialized and, depending on what is inlined where, -Wuninitialized at the
+// intrinsics' own lines (false positives).
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#pragma GCC diagnostic ignored "-Wuninitialized"
 #include <immintrin.h>
 #pragma GCC diagnostic pop
 #define MAGSPH_LANE_GATHER 1

@@ -1,14 +1,14 @@
 #pragma once
 /// \file pair_lanes.hpp
 /// The force pass's eq. (1) pair term, and the concentration gradient's pair term that particle
-/// shifting adds to it, for one block of eight listed fluid neighbours, from the gather to the
-/// result in AVX-512 registers, without the unit-stride buffers the portable loop goes through
-/// (docs/PERFORMANCE.md, "Where the time goes"). Every lane runs the IEEE operations of
-/// fluid_pair_term and concentration_pair_term (fluid_pair_term.hpp) in the same order, without
-/// fused multiply-adds (the including file is compiled with -ffp-contract=off), so a block gives
-/// bit for bit what the portable loop gives and the pass's result does not depend on which path a
-/// pair takes (PairLanes.* compare every lane). The literal viscous term only: the isotropic
-/// one takes the portable loop.
+/// shifting adds to it or the continuity equation's, for one block of eight listed fluid
+/// neighbours, from the gather to the result in AVX-512 registers, without the unit-stride buffers
+/// the portable loop goes through (docs/PERFORMANCE.md, "Where the time goes"). Every lane runs the
+/// IEEE operations of fluid_pair_term, concentration_pair_term and continuity_pair_term
+/// (fluid_pair_term.hpp) in the same order, without fused multiply-adds (the including file is
+/// compiled with -ffp-contract=off), so a block gives bit for bit what the portable loop gives and
+/// the pass's result does not depend on which path a pair takes (PairLanes.* compare every lane).
+/// The literal viscous term only: the isotropic one takes the portable loop.
 
 #include "magsph/sph/fluid_pair_term.hpp"
 #include "magsph/sph/neighbour_gather.hpp"
@@ -95,12 +95,12 @@ inline PairGeometryLanes pair_geometry(const PairLaneConstants& c, const Lanes3&
   return {r, inv_r, kernel_derivative(c, mul(r2, inv_r))};
 }
 
-/// fluid_pair_term<false> of the eight pairs from their geometry, u = v_i - v_j and the two
-/// pair sums.
-inline Lanes3 force_terms(const PairLaneConstants& c, const PairGeometryLanes& g, const Lanes3& u,
+/// fluid_pair_term<false> of the eight pairs from their geometry, ru = r_ij . u with
+/// u = v_i - v_j, and the two pair sums.
+inline Lanes3 force_terms(const PairLaneConstants& c, const PairGeometryLanes& g, const __m512d ru,
                           const PairSumLanes& sums) noexcept {
   const Lanes3& r = g.r;
-  const __m512d visc_term = mul(mul(mul(mul(c.visc, sums.sum_inv), dot(r, u)), g.inv_r), g.inv_r);
+  const __m512d visc_term = mul(mul(mul(mul(c.visc, sums.sum_inv), ru), g.inv_r), g.inv_r);
   const __m512d scale = mul(mul(mul(sub(visc_term, sums.sum_p), g.wp), g.inv_r), c.inv_m);
   return {mul(r.x, scale), mul(r.y, scale), mul(r.z, scale)};
 }
@@ -115,7 +115,26 @@ inline Lanes3 force_lanes(const PairLaneConstants& c, const Vec3 xi, const Vec3 
   const Lanes3 r = separations(c, xi, x, idx);
   const Lanes3 u = difference_lanes(vi, v, idx);
   const PairSumLanes sums = pair_sum_lanes(inv_di2, p_over_di2, idx, p, inv_d2);
-  return force_terms(c, pair_geometry(c, r), u, sums);
+  return force_terms(c, pair_geometry(c, r), dot(r, u), sums);
+}
+
+/// force_lanes and continuity_pair_term of the same eight pairs, from one gather, one geometry
+/// and one r_ij . u.
+struct ForceAndRateLanes {
+  Lanes3 force;
+  __m512d rate;
+};
+inline ForceAndRateLanes force_and_rate_lanes(const PairLaneConstants& c, const Vec3 xi,
+                                              const Vec3 vi, const double inv_di2,
+                                              const double p_over_di2, const Vec3* x, const Vec3* v,
+                                              const double* p, const double* inv_d2,
+                                              const std::uint32_t* idx) noexcept {
+  const Lanes3 r = separations(c, xi, x, idx);
+  const Lanes3 u = difference_lanes(vi, v, idx);
+  const PairSumLanes sums = pair_sum_lanes(inv_di2, p_over_di2, idx, p, inv_d2);
+  const PairGeometryLanes g = pair_geometry(c, r);
+  const __m512d ru = dot(r, u);
+  return {force_terms(c, g, ru, sums), mul(mul(ru, g.wp), g.inv_r)};
 }
 
 /// concentration_pair_term of i and its eight neighbours idx[0..7], given their geometry;
@@ -147,7 +166,7 @@ force_and_concentration_lanes(const PairLaneConstants& c, const Vec3 xi, const V
   const PairSumLanes sums = pair_sum_lanes(inv_di2, p_over_di2, idx, p, inv_d2);
   const __m512d inv_dj = _mm512_i32gather_pd(load_indices(idx), inv_d, 8);
   const PairGeometryLanes g = pair_geometry(c, r);
-  return {force_terms(c, g, u, sums), concentration_lanes(g, inv_di, inv_dj)};
+  return {force_terms(c, g, dot(r, u), sums), concentration_lanes(g, inv_di, inv_dj)};
 }
 
 } // namespace magsph::detail

@@ -63,9 +63,10 @@ double density_row(const Box box, const QuinticKernel kernel, const Vec3 xi,
 }
 
 /// The sums a fluid row returns: the acceleration of i from its fluid neighbours and, when
-/// asked for, their part of grad C_i.
+/// asked for, their part of grad C_i or of dd_i/dt.
 struct RowSums {
   Vec3 force, gradient;
+  double rate = 0.0;
 };
 
 /// Where a row puts the concentration gradient's opposite pairs, -to_j into out[j] (the
@@ -79,18 +80,23 @@ struct GradientRow {
 /// The eq. (1) acceleration of fluid particle i from the fluid particles of its row; each
 /// pair's opposite is subtracted from out[j]. Isotropic: the viscous term weighted by
 /// 1 + w K4(e_ij). Gradient: also sum_j W'(r_ij) e_ij / d_j over the row, each pair's
-/// opposite -W'(r_ij) e_ij / d_i going to grad.out[j], from the same pair geometry.
-template <bool Isotropic, bool Gradient>
+/// opposite -W'(r_ij) e_ij / d_i going to grad.out[j], from the same pair geometry. Rate:
+/// also the continuity equation's sum_j (r_ij . v_ij) W'(r_ij) / r_ij, each pair's term added
+/// to rate_out[j] too.
+template <bool Isotropic, bool Gradient, bool Rate>
 RowSums fluid_row(const FluidPairConstants c, std::size_t i, std::span<const std::uint32_t> row,
                   const Vec3* __restrict x, const Vec3* __restrict v, const double* __restrict p,
-                  const double* __restrict inv_d2, Vec3* __restrict out, const GradientRow grad) {
+                  const double* __restrict inv_d2, Vec3* __restrict out, const GradientRow grad,
+                  double* __restrict rate_out) {
+  static_assert(!(Gradient && Rate), "shifting and continuity exclude each other");
   const Vec3 xi = x[i], vi = v[i];
   const double inv_di2 = inv_d2[i];
   const double pi = p[i] * inv_di2;
   const std::uint32_t* idx = row.data();
   const std::size_t m = row.size();
-  double fx = 0.0, fy = 0.0, fz = 0.0, cx = 0.0, cy = 0.0, cz = 0.0;
+  double fx = 0.0, fy = 0.0, fz = 0.0, cx = 0.0, cy = 0.0, cz = 0.0, ri = 0.0;
   constexpr std::size_t kGradient = Gradient ? kChunk : 1; // the gradient's block buffers
+  constexpr std::size_t kRate = Rate ? kChunk : 1;         // the rate's block buffer
 #if MAGSPH_LANE_GATHER
   const detail::PairLaneConstants lanes(c);
 #endif
@@ -100,7 +106,8 @@ RowSums fluid_row(const FluidPairConstants c, std::size_t i, std::span<const std
     // The concentration gradient's pair terms, to i and to j (unused without Gradient).
     alignas(64) double ix[kGradient], iy[kGradient], iz[kGradient], jx[kGradient], jy[kGradient],
         jz[kGradient];
-    std::size_t done = 0; // pairs computed in registers (pair_lanes.hpp)
+    alignas(64) double rt[kRate]; // the continuity pair terms (unused without Rate)
+    std::size_t done = 0;         // pairs computed in registers (pair_lanes.hpp)
 #if MAGSPH_LANE_GATHER
     if constexpr (!Isotropic)
       for (; done + detail::kGatherLanes <= len; done += detail::kGatherLanes) {
@@ -113,6 +120,11 @@ RowSums fluid_row(const FluidPairConstants c, std::size_t i, std::span<const std
           _mm512_store_pd(ix + done, q.to_i.x), _mm512_store_pd(iy + done, q.to_i.y);
           _mm512_store_pd(iz + done, q.to_i.z), _mm512_store_pd(jx + done, q.to_j.x);
           _mm512_store_pd(jy + done, q.to_j.y), _mm512_store_pd(jz + done, q.to_j.z);
+        } else if constexpr (Rate) {
+          const auto [force, rate] =
+              detail::force_and_rate_lanes(lanes, xi, vi, inv_di2, pi, x, v, p, inv_d2, block);
+          g = force;
+          _mm512_store_pd(rt + done, rate);
         } else {
           g = detail::force_lanes(lanes, xi, vi, inv_di2, pi, x, v, p, inv_d2, block);
         }
@@ -142,6 +154,8 @@ RowSums fluid_row(const FluidPairConstants c, std::size_t i, std::span<const std
         ix[done + k] = q.to_i.x, iy[done + k] = q.to_i.y, iz[done + k] = q.to_i.z;
         jx[done + k] = q.to_j.x, jy[done + k] = q.to_j.y, jz[done + k] = q.to_j.z;
       }
+      if constexpr (Rate)
+        rt[done + k] = continuity_pair_term(c, {dx[k], dy[k], dz[k]}, {ux[k], uy[k], uz[k]});
     }
     for (std::size_t k = 0; k < len; ++k) {
       fx += gx[k], fy += gy[k], fz += gz[k];
@@ -152,9 +166,13 @@ RowSums fluid_row(const FluidPairConstants c, std::size_t i, std::span<const std
         Vec3& q = grad.out[idx[k0 + k]];
         q.x -= jx[k], q.y -= jy[k], q.z -= jz[k];
       }
+      if constexpr (Rate) {
+        ri += rt[k];
+        rate_out[idx[k0 + k]] += rt[k];
+      }
     }
   }
-  return {{fx, fy, fz}, {cx, cy, cz}};
+  return {{fx, fy, fz}, {cx, cy, cz}, ri};
 }
 
 } // namespace
@@ -180,11 +198,55 @@ void SphFluid::compute_density(const VerletList& list, ParticleStore& s,
       out[i] += di;
     }
     reduce_into(scratch.scalars(), d, n);
+    pressures(s);
+  }
+}
+
+void SphFluid::pressures(ParticleStore& s) const {
+  const double* d = s.d.data();
+#pragma omp for schedule(static)
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    s.p[i] = eos_.pressure(params_.mass * d[i]);
+    s.inv_d2[i] = 1.0 / (d[i] * d[i]);
+  }
+}
+
+void SphFluid::compute_boundary_density(const VerletList& list, ParticleStore& s,
+                                        ThreadScratch& scratch) const {
+  const std::size_t n = s.size();
+  const Vec3* x = s.x.data();
+  const Kind* kind = s.kind.data();
+  double* d = s.d.data();
+  const double w0 = kernel_.self_value();
+  for (std::size_t i = 0; i < n; ++i)
+    if (kind[i] == Kind::Boundary)
+      d[i] = w0;
+
+#pragma omp parallel num_threads(scratch.threads())
+  {
+    double* out = scratch.scalar(omp_get_thread_num(), d);
+    std::vector<std::uint32_t> row(list.max_row());
 #pragma omp for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
-      s.p[i] = eos_.pressure(params_.mass * d[i]);
-      s.inv_d2[i] = 1.0 / (d[i] * d[i]);
+      // A fluid row's pairs count only for its boundary neighbours, after its fluid ones.
+      const bool fluid_i = kind[i] == Kind::Fluid;
+      const std::size_t first = fluid_i ? list.fluid_count(i) : 0;
+      if (fluid_i && !list.may_list_boundary(i))
+        continue;
+      const std::size_t m = list.decode_row(i, row.data());
+      double di = 0.0;
+      for (std::size_t k = first; k < m; ++k) {
+        const std::uint32_t j = row[k];
+        const double w = kernel_.value(std::sqrt(norm2(box_.min_image(x[i] - x[j]))));
+        if (!fluid_i)
+          di += w;
+        if (kind[j] == Kind::Boundary)
+          out[j] += w;
+      }
+      out[i] += di;
     }
+    reduce_into(scratch.scalars(), d, n);
+    pressures(s);
   }
 }
 
@@ -207,7 +269,8 @@ PairForce SphFluid::fluid_pair_force(const ParticleStore& s, std::size_t i,
 
 void SphFluid::compute_forces(const VerletList& list, std::span<const BodyGeometry> surfaces,
                               ParticleStore& s, ThreadScratch& scratch,
-                              const ConcentrationOutput* gradient) const {
+                              const ConcentrationOutput* gradient,
+                              std::span<double> density_rate) const {
   const std::size_t n = s.size();
   const Vec3* x = s.x.data();
   const Vec3* v = s.v.data();
@@ -248,11 +311,26 @@ void SphFluid::compute_forces(const VerletList& list, std::span<const BodyGeomet
     }
   }
   const double* inv_d = inverse.data();
+  // The continuity equation's rate, when asked for, from the same pairs.
+  double* rate = nullptr;
+  if (!density_rate.empty()) {
+    if (density_rate.size() != n)
+      throw SetupError("SphFluid::compute_forces: the density rate output has the wrong size");
+    if (grad_c)
+      throw SetupError("SphFluid::compute_forces: the concentration gradient and the density "
+                       "rate exclude each other");
+    rate = density_rate.data();
+    for (std::size_t i = 0; i < n; ++i)
+      rate[i] = 0.0;
+  }
   const double isotropy = params_.isotropy_weight;
   const FluidPairConstants c{box_, kernel_, visc, inv_m, 1e-30 * rc2, isotropy};
-  const auto row_kernel = isotropy != 0.0
-                              ? (grad_c ? &fluid_row<true, true> : &fluid_row<true, false>)
-                              : (grad_c ? &fluid_row<false, true> : &fluid_row<false, false>);
+  const auto row_kernel =
+      isotropy != 0.0
+          ? (grad_c ? &fluid_row<true, true, false>
+                    : (rate ? &fluid_row<true, false, true> : &fluid_row<true, false, false>))
+          : (grad_c ? &fluid_row<false, true, false>
+                    : (rate ? &fluid_row<false, false, true> : &fluid_row<false, false, false>));
 
   // Velocity difference v_i - v_j, with the Morris artificial velocity on the boundary side:
   // d_j is measured behind the tangent plane at the surface point nearest the fluid particle.
@@ -279,6 +357,7 @@ void SphFluid::compute_forces(const VerletList& list, std::span<const BodyGeomet
     const int t = omp_get_thread_num();
     Vec3* out = scratch.vector(t, a);
     Vec3* gout = grad_c ? gradient->scratch->vector(t, grad_c) : nullptr;
+    double* rout = rate ? scratch.scalar(t, rate) : nullptr;
     std::vector<std::uint32_t> row(list.max_row());
 #pragma omp for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
@@ -289,8 +368,10 @@ void SphFluid::compute_forces(const VerletList& list, std::span<const BodyGeomet
       const std::size_t m_fluid = fluid_i ? list.fluid_count(i) : 0;
       const GradientRow grad{inv_d, grad_c ? inv_d[i] : 0.0, gout};
       const RowSums sums =
-          fluid_i ? row_kernel(c, i, {row.data(), m_fluid}, x, v, p, inv_d2, out, grad) : RowSums{};
+          fluid_i ? row_kernel(c, i, {row.data(), m_fluid}, x, v, p, inv_d2, out, grad, rout)
+                  : RowSums{};
       Vec3 fi = sums.force, gi = sums.gradient;
+      double ri = sums.rate;
       // Pairs with a boundary particle on either side: Morris no-slip, or the background
       // pressure between two bodies. A boundary row's boundary neighbours (after its fluid
       // ones) count only where they belong to another body; most are of the same wall or bead,
@@ -321,6 +402,13 @@ void SphFluid::compute_forces(const VerletList& list, std::span<const BodyGeomet
         const double r = std::sqrt(r2);
         const double inv_r = 1.0 / r;
         const double wp = kernel_.derivative(r);
+        if (rate) { // with each particle's own velocity: the summed density's derivative
+          const double term = dot(rij, v[i] - v[j]) * wp * inv_r;
+          if (fluid_i)
+            ri += term;
+          else
+            rout[j] += term;
+        }
         const double inv_dj2 = inv_d2[j];
         const double weight =
             isotropy != 0.0 ? 1.0 + isotropy * cubic_harmonic(rij.x, rij.y, rij.z, inv_r * inv_r)
@@ -337,8 +425,12 @@ void SphFluid::compute_forces(const VerletList& list, std::span<const BodyGeomet
       out[i] += fi;
       if (grad_c && fluid_i)
         gout[i] += gi;
+      if (rate)
+        rout[i] += ri;
     }
     reduce_into(scratch.vectors(), a, n);
+    if (rate)
+      reduce_into(scratch.scalars(), rate, n);
     if (grad_c)
       reduce_into(gradient->scratch->vectors(), grad_c, n);
   }

@@ -51,6 +51,13 @@ public:
   /// Number density d and pressure p of every particle.
   void compute_density(const VerletList& list, ParticleStore& s, ThreadScratch& scratch) const;
 
+  /// With the fluid's densities integrated by continuity: the number density of every
+  /// boundary particle, summed over its neighbours as compute_density does, and the pressure
+  /// of every particle from its density; the fluid's d is left as it is. Visits only the pairs
+  /// with a boundary particle, none in a periodic box of fluid.
+  void compute_boundary_density(const VerletList& list, ParticleStore& s,
+                                ThreadScratch& scratch) const;
+
   /// Where compute_forces also writes the gradient of the particle concentration
   /// C(x) = sum_j W(|x - x_j|)/d_j at every fluid particle, grad C_i = sum_j W'(r_ij) e_ij / d_j
   /// over its fluid and boundary neighbours (e_ij = (x_i - x_j)/r_ij), from the number
@@ -66,9 +73,15 @@ public:
   /// Accelerations a = F/m from eq. (1) for every particle (boundary particles receive the
   /// reaction forces, from which body forces are gathered). Overwrites s.a. With \p gradient,
   /// also the concentration gradient, from the same pairs in the same pass.
+  /// With a non-empty \p density_rate (size n), also the continuity equation's rate
+  /// dd_i/dt = sum_j (v_i - v_j) . W'(r_ij) e_ij of every fluid particle [L^-3 T^-1], over its
+  /// fluid and boundary neighbours with each particle's own velocity (a boundary particle's
+  /// rigid one): the time derivative of the summed density. Boundary entries are left zero. Not
+  /// with \p gradient (particle shifting and continuity exclude each other).
   void compute_forces(const VerletList& list, std::span<const BodyGeometry> surfaces,
                       ParticleStore& s, ThreadScratch& scratch,
-                      const ConcentrationOutput* gradient = nullptr) const;
+                      const ConcentrationOutput* gradient = nullptr,
+                      std::span<double> density_rate = {}) const;
 
   /// The force on fluid particle i from fluid particle j, split into eq. (1)'s pressure and
   /// viscous terms, from the pressures and densities of the last density pass: the scalar
@@ -81,6 +94,9 @@ public:
   const SphFluidParams& params() const noexcept { return params_; }
 
 private:
+  /// p and 1/d^2 of every particle from its d (inside a parallel region).
+  void pressures(ParticleStore& s) const;
+
   Box box_;
   QuinticKernel kernel_;
   EquationOfState eos_;

@@ -43,6 +43,7 @@ void expect_same(const SimulationParams& a, const SimulationParams& b) {
   EXPECT_EQ(a.fluid.rho_ref_factor, b.fluid.rho_ref_factor);
   EXPECT_EQ(a.fluid.max_mach, b.fluid.max_mach);
   EXPECT_EQ(a.fluid.shifting, b.fluid.shifting);
+  EXPECT_EQ(a.fluid.density, b.fluid.density);
   EXPECT_EQ(a.flow.shear_rate, b.flow.shear_rate);
   EXPECT_EQ(a.flow.body_force.x, b.flow.body_force.x);
   EXPECT_EQ(a.flow.body_force.y, b.flow.body_force.y);
@@ -141,7 +142,7 @@ TEST(ConfigLoader, UnknownTableIsReported) {
             "cfg.toml:1:8: fluid.extra: unknown table [fluid.extra]; allowed in [fluid]: dx, "
             "h_over_dx, rho0, eta0, sound_speed, gamma, rho_ref_factor, max_mach, "
             "lattice_viscosity_correction, isotropic_viscosity, no_slip_max_ratio, no_slip_rigid, "
-            "body_background_pressure, shifting");
+            "body_background_pressure, shifting, density");
 }
 
 TEST(ConfigLoader, WrongTypesReportExpectedAndGot) {
@@ -162,6 +163,9 @@ TEST(ConfigLoader, OutOfRangeValuesReportTheValueReceived) {
   EXPECT_EQ(issue_of("[fluid]\neta0 = -0.5\n"), "cfg.toml:2:8: fluid.eta0: must be > 0 (got -0.5)");
   EXPECT_EQ(issue_of("[box]\nkind = \"wals\"\n"),
             "cfg.toml:2:8: box.kind: must be one of \"walls\", \"periodic\" (got \"wals\")");
+  EXPECT_EQ(issue_of("[fluid]\ndensity = \"summed\"\n"),
+            "cfg.toml:2:11: fluid.density: must be one of \"summation\", \"continuity\" (got "
+            "\"summed\")");
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"[fluid]\nh_over_dx = 3", "fluid.h_over_dx: must be in [0.5, 2] (got 3)"},
       {"[fluid]\nrho0 = 0", "fluid.rho0: must be > 0 (got 0)"},
@@ -225,6 +229,21 @@ TEST(ConfigLoader, ShearNeedsWalls) {
   EXPECT_EQ(issue_of("[box]\nkind = \"periodic\"\n[flow]\nshear_rate = 1.0\n"),
             "cfg.toml:4:14: flow.shear_rate: must be 0 with box.kind = \"periodic\" (shear is "
             "driven by the walls) (got 1)");
+}
+
+TEST(ConfigLoader, DensityByContinuityRoundTripsAndExcludesShifting) {
+  SimulationParams p;
+  p.fluid.density = FluidParams::Density::Continuity;
+  const std::string text = to_toml(p);
+  EXPECT_NE(text.find("density = \"continuity\""), std::string::npos) << text;
+  EXPECT_EQ(parse_config(text, "round_trip.toml").fluid.density, p.fluid.density);
+  EXPECT_EQ(parse_config("", "empty.toml").fluid.density, FluidParams::Density::Summation);
+  const auto msg = issue_of("[fluid]\nshifting = 0.1\ndensity = \"continuity\"\n");
+  EXPECT_EQ(msg.rfind("cfg.toml:3:11: fluid.density: \"continuity\" cannot be combined with "
+                      "fluid.shifting > 0",
+                      0),
+            0u)
+      << msg;
 }
 
 TEST(ConfigLoader, SyntaxErrorBecomesAnIssueWithLocation) {

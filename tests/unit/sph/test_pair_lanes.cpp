@@ -1,7 +1,7 @@
 // The force pass's AVX-512 lanes: every lane equals the portable pair term bit for bit, in a
 // periodic box and between walls, for pairs across the periodic boundary, beyond the cut-off
-// and coincident; the same for the concentration gradient's lanes. Without AVX-512 there are no
-// lanes to test (the sanitizer build).
+// and coincident; the same for the concentration gradient's and the continuity rate's lanes.
+// Without AVX-512 there are no lanes to test (the sanitizer build).
 #include <gtest/gtest.h>
 
 #include <cstdint>
@@ -77,33 +77,49 @@ void expect_lanes_equal_pair_terms(const Box& box) {
   }
 }
 
-// Every lane of force_and_concentration_lanes against concentration_pair_term and force_lanes,
-// rows as above, with the inverse densities taken from inv_d2 (any positive values will do).
-void expect_concentration_lanes_equal_pair_terms(const Box& box) {
+// Calls check(c, lanes, s, i, idx) for the rows i = 0..n-9, j = i+1..i+8, of the particles
+// of make_particles over \p box.
+template <class Check> void for_each_block(const Box& box, Check check) {
   const QuinticKernel kernel(0.3);
   const FluidPairConstants c{box, kernel, 5.0 * 0.5, 1.0 / 0.027, 1e-30 * 0.81, 0.0};
   const detail::PairLaneConstants lanes(c);
   const Particles s = make_particles(64, box.length());
-  std::size_t nonzero = 0;
   for (std::uint32_t i = 0; i + 9 <= s.x.size(); ++i) {
     std::uint32_t idx[8];
     for (std::uint32_t k = 0; k < 8; ++k)
       idx[k] = i + 1 + k;
-    // The fused lanes, whose force part must be force_lanes' to the bit as well.
+    check(c, lanes, s, i, idx);
+  }
+}
+
+// The force part of fused lanes for row i against force_lanes, to the bit.
+void expect_force_part_equals_force_lanes(const detail::PairLaneConstants& lanes,
+                                          const Particles& s, std::uint32_t i,
+                                          const std::uint32_t* idx, const detail::Lanes3& force) {
+  const double inv_di2 = s.inv_d2[i], p_over_di2 = s.p[i] * inv_di2;
+  const detail::Lanes3 alone =
+      detail::force_lanes(lanes, s.x[i], s.v[i], inv_di2, p_over_di2, s.x.data(), s.v.data(),
+                          s.p.data(), s.inv_d2.data(), idx);
+  alignas(64) double f[2][8];
+  for (const auto& [a, b] :
+       {std::pair{force.x, alone.x}, std::pair{force.y, alone.y}, std::pair{force.z, alone.z}}) {
+    _mm512_store_pd(f[0], a), _mm512_store_pd(f[1], b);
+    for (std::size_t k = 0; k < 8; ++k)
+      ASSERT_EQ(f[0][k], f[1][k]) << "force, i " << i << " lane " << k;
+  }
+}
+
+// Every lane of force_and_concentration_lanes against concentration_pair_term and force_lanes,
+// with the inverse densities taken from inv_d2 (any positive values will do).
+void expect_concentration_lanes_equal_pair_terms(const Box& box) {
+  std::size_t nonzero = 0;
+  for_each_block(box, [&](const FluidPairConstants& c, const detail::PairLaneConstants& lanes,
+                          const Particles& s, std::uint32_t i, const std::uint32_t* idx) {
     const double inv_di2 = s.inv_d2[i], p_over_di2 = s.p[i] * inv_di2;
     const auto [force, q] = detail::force_and_concentration_lanes(
         lanes, s.x[i], s.v[i], inv_di2, p_over_di2, s.inv_d2[i], s.x.data(), s.v.data(), s.p.data(),
         s.inv_d2.data(), s.inv_d2.data(), idx);
-    const detail::Lanes3 alone =
-        detail::force_lanes(lanes, s.x[i], s.v[i], inv_di2, p_over_di2, s.x.data(), s.v.data(),
-                            s.p.data(), s.inv_d2.data(), idx);
-    alignas(64) double f[2][8];
-    for (const auto& [a, b] :
-         {std::pair{force.x, alone.x}, std::pair{force.y, alone.y}, std::pair{force.z, alone.z}}) {
-      _mm512_store_pd(f[0], a), _mm512_store_pd(f[1], b);
-      for (std::size_t k = 0; k < 8; ++k)
-        ASSERT_EQ(f[0][k], f[1][k]) << "force, i " << i << " lane " << k;
-    }
+    expect_force_part_equals_force_lanes(lanes, s, i, idx, force);
     alignas(64) double got[6][8];
     _mm512_store_pd(got[0], q.to_i.x), _mm512_store_pd(got[1], q.to_i.y);
     _mm512_store_pd(got[2], q.to_i.z), _mm512_store_pd(got[3], q.to_j.x);
@@ -118,8 +134,35 @@ void expect_concentration_lanes_equal_pair_terms(const Box& box) {
         ASSERT_EQ(got[e][k], w[e]) << "i " << i << " j " << j << " component " << e;
       nonzero += norm2(want.to_i) > 0.0;
     }
-  }
+  });
   EXPECT_GT(nonzero, 100U);
+}
+
+// Every lane of force_and_rate_lanes against continuity_pair_term and force_lanes.
+void expect_rate_lanes_equal_pair_terms(const Box& box) {
+  std::size_t nonzero = 0;
+  for_each_block(box, [&](const FluidPairConstants& c, const detail::PairLaneConstants& lanes,
+                          const Particles& s, std::uint32_t i, const std::uint32_t* idx) {
+    const double inv_di2 = s.inv_d2[i], p_over_di2 = s.p[i] * inv_di2;
+    const auto [force, rate] =
+        detail::force_and_rate_lanes(lanes, s.x[i], s.v[i], inv_di2, p_over_di2, s.x.data(),
+                                     s.v.data(), s.p.data(), s.inv_d2.data(), idx);
+    expect_force_part_equals_force_lanes(lanes, s, i, idx, force);
+    alignas(64) double got[8];
+    _mm512_store_pd(got, rate);
+    for (std::size_t k = 0; k < 8; ++k) {
+      const std::uint32_t j = idx[k];
+      const double want = continuity_pair_term(c, s.x[i] - s.x[j], s.v[i] - s.v[j]);
+      ASSERT_EQ(got[k], want) << "i " << i << " j " << j;
+      nonzero += want != 0.0;
+    }
+  });
+  EXPECT_GT(nonzero, 100U);
+}
+
+TEST(PairLanes, RateLanesEqualThePortablePairTerm) {
+  expect_rate_lanes_equal_pair_terms(Box({1.8, 1.8, 1.8}, {true, true, true}));
+  expect_rate_lanes_equal_pair_terms(Box({1.8, 1.8, 1.8}, {true, true, false}));
 }
 
 TEST(PairLanes, ConcentrationLanesEqualThePortablePairTerm) {
