@@ -8,11 +8,13 @@
 # The workload is that of `magsph bench`: a periodic cube of N fluid particles on a simple
 # cubic lattice, dx = 0.3, cut-off 0.9, rho0 = 1, c = 1, eta = 0.5, velocities N(0, 0.01), the
 # same time step and skin (0.15 dx). LAMMPS runs T MPI ranks (its SPH styles have no OpenMP
-# variant); magsph runs T OpenMP threads. Two LAMMPS variants are timed:
-#   continuity  pair sph/taitwater/morris alone: density by the continuity equation, one pair
-#               pass per step (less work than magsph does);
-#   summed      hybrid/overlay sph/rhosum 1 + sph/taitwater/morris: density summed every step,
-#               two pair passes, as magsph does.
+# variant); magsph runs T OpenMP threads, bound to cores as the ranks are (OMP_PROC_BIND=true
+# unless set). Two variants of each are timed, like for like:
+#   continuity  density by the continuity equation, one pair pass a step: LAMMPS's pair
+#               sph/taitwater/morris alone, `magsph bench --continuity` (fluid.density =
+#               "continuity");
+#   summed      density summed every step, two pair passes: LAMMPS's hybrid/overlay
+#               sph/rhosum 1 + sph/taitwater/morris, `magsph bench` (the paper's model).
 # docs/PERFORMANCE.md says where the workloads differ (kernel, EOS, list halves).
 set -euo pipefail
 
@@ -65,11 +67,16 @@ EOF
 fi
 
 # magsph first: its JSON gives the lattice side and the time step for LAMMPS.
+export OMP_PROC_BIND="${OMP_PROC_BIND:-true}"
 json="$workdir/magsph_bench.json"
 "$magsph" bench --particles "$particles" --threads "$threads" --steps "$steps" --json "$json"
 read -r side dt skin ours < <(/usr/bin/python3 -c \
   'import json,sys; j=json.load(open(sys.argv[1])); print(j["side"], j["dt"], j["skin"], j["particle_steps_per_second"])' \
   "$json")
+"$magsph" bench --particles "$particles" --threads "$threads" --steps "$steps" --continuity \
+  --json "$json"
+ours_continuity="$(/usr/bin/python3 -c \
+  'import json,sys; print(json.load(open(sys.argv[1]))["particle_steps_per_second"])' "$json")"
 
 deck="$workdir/in.sph_bench"
 cat >"$deck" <<'EOF'
@@ -119,15 +126,20 @@ run_lammps() { # variant -> particle-steps/s
 continuity="$(run_lammps continuity)"
 summed="$(run_lammps summed)"
 
-/usr/bin/python3 - "$particles" "$threads" "$steps" "$ours" "$continuity" "$summed" "$side" <<'EOF'
+/usr/bin/python3 - "$particles" "$threads" "$steps" "$ours" "$continuity" "$summed" "$side" \
+  "$ours_continuity" <<'EOF'
 import sys
 n, t, s = sys.argv[1:4]
 ours, cont, summed = map(float, sys.argv[4:7])
 side = int(sys.argv[7])
+ours_cont = float(sys.argv[8])
 print(f"\nSame workload: {side**3} particles ({side}^3), {t} threads/ranks, {s} steps")
-print(f"  magsph (summed density, 2 pair passes)         {ours:10.4g} particle-steps/s")
-print(f"  LAMMPS sph/rhosum + sph/taitwater/morris        {summed:10.4g} particle-steps/s"
+print("  summed density, two pair passes a step:")
+print(f"    magsph bench                                 {ours:10.4g} particle-steps/s")
+print(f"    LAMMPS sph/rhosum + sph/taitwater/morris     {summed:10.4g} particle-steps/s"
       f"   magsph / LAMMPS = {ours / summed:.2f}")
-print(f"  LAMMPS sph/taitwater/morris (continuity, 1 pass){cont:10.4g} particle-steps/s"
-      f"   magsph / LAMMPS = {ours / cont:.2f}")
+print("  density by continuity, one pair pass a step:")
+print(f"    magsph bench --continuity                    {ours_cont:10.4g} particle-steps/s")
+print(f"    LAMMPS sph/taitwater/morris                  {cont:10.4g} particle-steps/s"
+      f"   magsph / LAMMPS = {ours_cont / cont:.2f}")
 EOF
