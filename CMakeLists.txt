@@ -35,6 +35,13 @@ endif()
 if(MAGSPH_WERROR)
   target_compile_options(magsph_warnings INTERFACE -Werror)
 endif()
+# No contraction of a * b + c into a fused multiply-add anywhere. The pair passes compute a pair
+# in the vector body or the scalar remainder of a loop, or in AVX-512 lanes, depending on its
+# place in the row, which depends on the skin pairs a list holds; without contraction every path
+# rounds alike, so a run resumed with a freshly built list repeats the uninterrupted one bit for
+# bit (docs/PERFORMANCE.md). It must hold in every translation unit: the pair terms and gathers
+# are inline functions that tests include too, and the linker keeps one copy of each.
+add_compile_options(-ffp-contract=off)
 if(MAGSPH_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)

@@ -8,11 +8,6 @@ add_library(magsph::core ALIAS magsph_core)
 target_include_directories(magsph_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # sqrt without the errno branch; results are unchanged (no fast-math).
 target_compile_options(magsph_core PRIVATE -fno-math-errno)
-# The pair passes compute a pair in the vector body or the scalar remainder of a loop depending
-# on its place in the row, which depends on the skin pairs a list holds. Without contraction
-# to FMA both paths round identically, so a run resumed with a freshly built list repeats the
-# uninterrupted one bit for bit (docs/PERFORMANCE.md).
-set_source_files_properties(magsph/sph/sph_fluid.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 target_link_libraries(magsph_core PUBLIC OpenMP::OpenMP_CXX fmt::fmt Eigen3::Eigen
                                   PRIVATE tomlplusplus::tomlplusplus hdf5::hdf5 magsph_warnings)
 # Only version.cpp sees the build identity, so a new commit recompiles one file.

@@ -7,9 +7,6 @@ file(GLOB_RECURSE MAGSPH_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR
 file(GLOB_RECURSE MAGSPH_PHYSICS_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/physics/*.cpp)
 
 add_executable(magsph_unit_tests ${MAGSPH_UNIT_TESTS})
-# Compares the AVX-512 pair lanes with the portable pair term bit for bit: no fused
-# multiply-adds, as in sph_fluid.cpp.
-set_source_files_properties(unit/sph/test_pair_lanes.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 target_include_directories(magsph_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(magsph_unit_tests PRIVATE magsph::core magsph_warnings GTest::gtest_main)
 target_compile_definitions(magsph_unit_tests PRIVATE
