@@ -82,6 +82,20 @@ void BM_ForcePass(benchmark::State& st) {
   report(st, s.state.particles.size(), thread_arg(st), s.list.pair_count(), s.bytes());
 }
 
+/// compute_forces with the continuity equation's rate dd/dt from the same pairs
+/// (fluid.density = "continuity"): what the force pass costs when it is the step's only pass.
+void BM_ForcePassWithRate(benchmark::State& st) {
+  PassSetup s(st.range(0), thread_arg(st));
+  std::vector<double> rate(s.state.particles.size());
+  for (auto _ : st) {
+    s.fluid.compute_forces(s.list, s.state.surfaces, s.state.particles, s.scratch, nullptr, rate);
+    benchmark::DoNotOptimize(rate.data());
+    benchmark::ClobberMemory();
+  }
+  report(st, s.state.particles.size(), thread_arg(st), s.list.pair_count(),
+         s.bytes() + rate.capacity() * sizeof(double));
+}
+
 /// The fluid-fluid forces over cluster pairs (cluster_pair_forces.hpp), one thread: the
 /// experiment against BM_ForcePass. The cluster list is built once (not timed), as the
 /// Verlet list is for BM_ForcePass; the copy into cluster order is timed.
@@ -115,8 +129,9 @@ void BM_ForcePassClusters(benchmark::State& st) {
 
 /// Simulation::step on exactly the workload of `magsph bench` (no position noise), after the
 /// same three warm-up steps; list rebuilds happen when the skin is used up and are amortised.
-void BM_FullStep(benchmark::State& st) {
-  const SimulationParams p = reference_params(st.range(0), thread_arg(st));
+void full_step(benchmark::State& st, FluidParams::Density density) {
+  SimulationParams p = reference_params(st.range(0), thread_arg(st));
+  p.fluid.density = density;
   const DerivedQuantities q = derive(p);
   Simulation sim(p, reference_state(p, q, 0.0));
   sim.advance(3);
@@ -129,6 +144,13 @@ void BM_FullStep(benchmark::State& st) {
   report(st, sim.particles().size(), sim.threads(), sim.neighbours().pair_count(), sim.bytes());
   st.counters["rebuilds_per_step"] = benchmark::Counter(
       static_cast<double>(sim.neighbours().builds() - builds), benchmark::Counter::kAvgIterations);
+}
+void BM_FullStep(benchmark::State& st) {
+  full_step(st, FluidParams::Density::Summation);
+}
+/// The same with fluid.density = "continuity" (`magsph bench --continuity`): one pair pass.
+void BM_FullStepContinuity(benchmark::State& st) {
+  full_step(st, FluidParams::Density::Continuity);
 }
 
 /// Simulation::reorder: the Morton sort, the permutation of every particle array and the
@@ -161,8 +183,10 @@ BENCHMARK(BM_NeighbourBuild)->Apply(standard_sizes);
 BENCHMARK(BM_DensityPass)->Apply(standard_sizes);
 BENCHMARK(BM_DensityCellLoop)->Apply(standard_sizes);
 BENCHMARK(BM_ForcePass)->Apply(standard_sizes);
+BENCHMARK(BM_ForcePassWithRate)->Apply(standard_sizes);
 BENCHMARK(BM_ForcePassClusters)->Arg(100000)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_FullStep)->Apply(standard_sizes);
+BENCHMARK(BM_FullStepContinuity)->Apply(standard_sizes);
 BENCHMARK(BM_Reorder)->Apply(standard_sizes);
 
 BENCHMARK(BM_NeighbourBuild)->Apply(large_sizes);

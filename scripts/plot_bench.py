@@ -22,14 +22,16 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 CASE_ORDER = ["BM_NeighbourBuild", "BM_DensityPass", "BM_DensityCellLoop", "BM_ForcePass",
-              "BM_FullStep"]
+              "BM_ForcePassWithRate", "BM_FullStep", "BM_FullStepContinuity"]
 # items_per_second is particles x iterations per second: one iteration is a list build or a
-# pass for the first three cases and a time step for BM_FullStep.
+# pass for the pass cases and a time step for the full-step cases.
 Y_LABELS = {"BM_NeighbourBuild": "particles per second (list builds)",
             "BM_DensityPass": "particles per second (density passes)",
             "BM_DensityCellLoop": "particles per second (cell-loop density passes)",
             "BM_ForcePass": "particles per second (force passes)",
-            "BM_FullStep": "particle-steps per second"}
+            "BM_ForcePassWithRate": "particles per second (force passes with dd/dt)",
+            "BM_FullStep": "particle-steps per second",
+            "BM_FullStepContinuity": "particle-steps per second (density by continuity)"}
 
 
 def parse_name(run_name):

@@ -5,7 +5,7 @@
 /// neighbours, from the gather to the result in AVX-512 registers, without the unit-stride buffers
 /// the portable loop goes through (docs/PERFORMANCE.md, "Where the time goes"). Every lane runs the
 /// IEEE operations of fluid_pair_term, concentration_pair_term and continuity_pair_term
-/// (fluid_pair_term.hpp) in the same order, without fused multiply-adds (the including file is
+/// (fluid_pair_term.hpp) in the same order, without fused multiply-adds (the project is
 /// compiled with -ffp-contract=off), so a block gives bit for bit what the portable loop gives and
 /// the pass's result does not depend on which path a pair takes (PairLanes.* compare every lane).
 /// The literal viscous term only: the isotropic one takes the portable loop.
@@ -54,10 +54,15 @@ inline __m512d min_image(__m512d d, __m512d length, __m512d inv_length) noexcept
   return sub(d, mul(length, _mm512_roundscale_pd(mul(d, inv_length), kNearby)));
 }
 
-/// x_i - x_j for the eight j, minimum image.
+/// x_i - x_j for the eight j, minimum image; without Wrap the plain difference, which is the
+/// same to the bit for a row that no pair within the cut-off crosses a periodic face of
+/// (far_from_periodic_faces in sph_fluid.cpp).
+template <bool Wrap = true>
 inline Lanes3 separations(const PairLaneConstants& c, const Vec3 xi, const Vec3* x,
                           const std::uint32_t* idx) noexcept {
   const Lanes3 d = difference_lanes(xi, x, idx);
+  if constexpr (!Wrap)
+    return d;
   return {min_image(d.x, c.length_x, c.inv_length_x), min_image(d.y, c.length_y, c.inv_length_y),
           min_image(d.z, c.length_z, c.inv_length_z)};
 }
@@ -108,11 +113,12 @@ inline Lanes3 force_terms(const PairLaneConstants& c, const PairGeometryLanes& g
 /// fluid_pair_term<false> of i and each of its eight fluid neighbours idx[0..7];
 /// inv_di2 = 1/d_i^2, p_over_di2 = P_i/d_i^2. The neighbour data come from the blocks of
 /// neighbour_gather.hpp, kept in registers, all gathered before the arithmetic.
+template <bool Wrap = true>
 inline Lanes3 force_lanes(const PairLaneConstants& c, const Vec3 xi, const Vec3 vi,
                           const double inv_di2, const double p_over_di2, const Vec3* x,
                           const Vec3* v, const double* p, const double* inv_d2,
                           const std::uint32_t* idx) noexcept {
-  const Lanes3 r = separations(c, xi, x, idx);
+  const Lanes3 r = separations<Wrap>(c, xi, x, idx);
   const Lanes3 u = difference_lanes(vi, v, idx);
   const PairSumLanes sums = pair_sum_lanes(inv_di2, p_over_di2, idx, p, inv_d2);
   return force_terms(c, pair_geometry(c, r), dot(r, u), sums);
@@ -124,12 +130,12 @@ struct ForceAndRateLanes {
   Lanes3 force;
   __m512d rate;
 };
-inline ForceAndRateLanes force_and_rate_lanes(const PairLaneConstants& c, const Vec3 xi,
-                                              const Vec3 vi, const double inv_di2,
-                                              const double p_over_di2, const Vec3* x, const Vec3* v,
-                                              const double* p, const double* inv_d2,
-                                              const std::uint32_t* idx) noexcept {
-  const Lanes3 r = separations(c, xi, x, idx);
+template <bool Wrap = true>
+inline ForceAndRateLanes
+force_and_rate_lanes(const PairLaneConstants& c, const Vec3 xi, const Vec3 vi, const double inv_di2,
+                     const double p_over_di2, const Vec3* x, const Vec3* v, const double* p,
+                     const double* inv_d2, const std::uint32_t* idx) noexcept {
+  const Lanes3 r = separations<Wrap>(c, xi, x, idx);
   const Lanes3 u = difference_lanes(vi, v, idx);
   const PairSumLanes sums = pair_sum_lanes(inv_di2, p_over_di2, idx, p, inv_d2);
   const PairGeometryLanes g = pair_geometry(c, r);
@@ -156,12 +162,13 @@ struct ForceAndConcentrationLanes {
   Lanes3 force;
   ConcentrationLanes concentration;
 };
+template <bool Wrap = true>
 inline ForceAndConcentrationLanes
 force_and_concentration_lanes(const PairLaneConstants& c, const Vec3 xi, const Vec3 vi,
                               const double inv_di2, const double p_over_di2, const double inv_di,
                               const Vec3* x, const Vec3* v, const double* p, const double* inv_d2,
                               const double* inv_d, const std::uint32_t* idx) noexcept {
-  const Lanes3 r = separations(c, xi, x, idx);
+  const Lanes3 r = separations<Wrap>(c, xi, x, idx);
   const Lanes3 u = difference_lanes(vi, v, idx);
   const PairSumLanes sums = pair_sum_lanes(inv_di2, p_over_di2, idx, p, inv_d2);
   const __m512d inv_dj = _mm512_i32gather_pd(load_indices(idx), inv_d, 8);

@@ -39,7 +39,34 @@ constexpr std::size_t kChunk = 64;
 // uninterrupted one bit for bit. The j of one row are distinct. Box and kernel are taken by
 // value so that the vectoriser sees their fields as loop invariants.
 
-/// sum_j W(r_ij) over row i; each W is also added to out[j].
+/// Whether no pair of a particle at \p xi within the cut-off crosses a periodic face of the box:
+/// xi lies farther than the list radius (\p margin) from each, and every position is wrapped
+/// into [0, L) (\p wrapped). Then for every listed j the plain difference x_i - x_j is its
+/// minimum image to the bit, or both lie beyond the cut-off (where W and W' are exactly zero),
+/// so such a row may skip the minimum image without changing a bit of the pass.
+bool far_from_periodic_faces(const Box& box, const Vec3 xi, double margin, bool wrapped) noexcept {
+  if (!wrapped)
+    return false;
+  for (int k = 0; k < 3; ++k)
+    if (box.periodic(k) && !(xi[k] > margin && xi[k] < box.length()[k] - margin))
+      return false;
+  return true;
+}
+
+/// Whether every position lies in [0, L) in the periodic directions, as Simulation keeps them.
+bool all_wrapped(const Box& box, std::span<const Vec3> x) noexcept {
+  const Vec3 l = box.length();
+  bool in = true;
+  for (const Vec3& p : x)
+    in &= (!box.periodic(0) || (p.x >= 0.0 && p.x < l.x)) &&
+          (!box.periodic(1) || (p.y >= 0.0 && p.y < l.y)) &&
+          (!box.periodic(2) || (p.z >= 0.0 && p.z < l.z));
+  return in;
+}
+
+/// sum_j W(r_ij) over row i; each W is also added to out[j]. Without Wrap the separations skip
+/// the minimum image (far_from_periodic_faces).
+template <bool Wrap>
 double density_row(const Box box, const QuinticKernel kernel, const Vec3 xi,
                    std::span<const std::uint32_t> row, const Vec3* __restrict x,
                    double* __restrict out) {
@@ -53,7 +80,8 @@ double density_row(const Box box, const QuinticKernel kernel, const Vec3 xi,
     double w[kChunk];
 #pragma omp simd
     for (std::size_t k = 0; k < len; ++k)
-      w[k] = kernel.value(std::sqrt(norm2(box.min_image({dx[k], dy[k], dz[k]}))));
+      w[k] = kernel.value(std::sqrt(
+          norm2(Wrap ? box.min_image({dx[k], dy[k], dz[k]}) : Vec3{dx[k], dy[k], dz[k]})));
     for (std::size_t k = 0; k < len; ++k) {
       di += w[k];
       out[idx[k0 + k]] += w[k];
@@ -82,8 +110,9 @@ struct GradientRow {
 /// 1 + w K4(e_ij). Gradient: also sum_j W'(r_ij) e_ij / d_j over the row, each pair's
 /// opposite -W'(r_ij) e_ij / d_i going to grad.out[j], from the same pair geometry. Rate:
 /// also the continuity equation's sum_j (r_ij . v_ij) W'(r_ij) / r_ij, each pair's term added
-/// to rate_out[j] too.
-template <bool Isotropic, bool Gradient, bool Rate>
+/// to rate_out[j] too. Without Wrap the AVX-512 blocks skip the minimum image
+/// (far_from_periodic_faces; the portable rest keeps it, to the same bits).
+template <bool Isotropic, bool Gradient, bool Rate, bool Wrap>
 RowSums fluid_row(const FluidPairConstants c, std::size_t i, std::span<const std::uint32_t> row,
                   const Vec3* __restrict x, const Vec3* __restrict v, const double* __restrict p,
                   const double* __restrict inv_d2, Vec3* __restrict out, const GradientRow grad,
@@ -114,19 +143,19 @@ RowSums fluid_row(const FluidPairConstants c, std::size_t i, std::span<const std
         const std::uint32_t* block = idx + k0 + done;
         detail::Lanes3 g;
         if constexpr (Gradient) {
-          const auto [force, q] = detail::force_and_concentration_lanes(
+          const auto [force, q] = detail::force_and_concentration_lanes<Wrap>(
               lanes, xi, vi, inv_di2, pi, grad.inv_di, x, v, p, inv_d2, grad.inv_d, block);
           g = force;
           _mm512_store_pd(ix + done, q.to_i.x), _mm512_store_pd(iy + done, q.to_i.y);
           _mm512_store_pd(iz + done, q.to_i.z), _mm512_store_pd(jx + done, q.to_j.x);
           _mm512_store_pd(jy + done, q.to_j.y), _mm512_store_pd(jz + done, q.to_j.z);
         } else if constexpr (Rate) {
-          const auto [force, rate] =
-              detail::force_and_rate_lanes(lanes, xi, vi, inv_di2, pi, x, v, p, inv_d2, block);
+          const auto [force, rate] = detail::force_and_rate_lanes<Wrap>(lanes, xi, vi, inv_di2, pi,
+                                                                        x, v, p, inv_d2, block);
           g = force;
           _mm512_store_pd(rt + done, rate);
         } else {
-          g = detail::force_lanes(lanes, xi, vi, inv_di2, pi, x, v, p, inv_d2, block);
+          g = detail::force_lanes<Wrap>(lanes, xi, vi, inv_di2, pi, x, v, p, inv_d2, block);
         }
         _mm512_store_pd(gx + done, g.x), _mm512_store_pd(gy + done, g.y);
         _mm512_store_pd(gz + done, g.z);
@@ -185,6 +214,7 @@ void SphFluid::compute_density(const VerletList& list, ParticleStore& s,
   const double w0 = kernel_.self_value();
   for (std::size_t i = 0; i < n; ++i)
     d[i] = w0;
+  const bool wrapped = all_wrapped(box_, s.x);
 
 #pragma omp parallel num_threads(scratch.threads())
   {
@@ -194,7 +224,9 @@ void SphFluid::compute_density(const VerletList& list, ParticleStore& s,
     for (std::size_t i = 0; i < n; ++i) {
       const Vec3 xi = x[i];
       const std::size_t m = list.decode_row(i, row.data());
-      const double di = density_row(box_, kernel_, xi, {row.data(), m}, x, out);
+      const bool plain = far_from_periodic_faces(box_, xi, list.radius(), wrapped);
+      const double di = plain ? density_row<false>(box_, kernel_, xi, {row.data(), m}, x, out)
+                              : density_row<true>(box_, kernel_, xi, {row.data(), m}, x, out);
       out[i] += di;
     }
     reduce_into(scratch.scalars(), d, n);
@@ -325,12 +357,18 @@ void SphFluid::compute_forces(const VerletList& list, std::span<const BodyGeomet
   }
   const double isotropy = params_.isotropy_weight;
   const FluidPairConstants c{box_, kernel_, visc, inv_m, 1e-30 * rc2, isotropy};
-  const auto row_kernel =
-      isotropy != 0.0
-          ? (grad_c ? &fluid_row<true, true, false>
-                    : (rate ? &fluid_row<true, false, true> : &fluid_row<true, false, false>))
-          : (grad_c ? &fluid_row<false, true, false>
-                    : (rate ? &fluid_row<false, false, true> : &fluid_row<false, false, false>));
+  // The row kernel for the pass's options, with and without the minimum image.
+  const auto pick = [&]<bool Wrap>() {
+    return isotropy != 0.0 ? (grad_c ? &fluid_row<true, true, false, Wrap>
+                                     : (rate ? &fluid_row<true, false, true, Wrap>
+                                             : &fluid_row<true, false, false, Wrap>))
+                           : (grad_c ? &fluid_row<false, true, false, Wrap>
+                                     : (rate ? &fluid_row<false, false, true, Wrap>
+                                             : &fluid_row<false, false, false, Wrap>));
+  };
+  const auto row_kernel = pick.template operator()<true>();
+  const auto plain_row_kernel = pick.template operator()<false>();
+  const bool wrapped = all_wrapped(box_, s.x);
 
   // Velocity difference v_i - v_j, with the Morris artificial velocity on the boundary side:
   // d_j is measured behind the tangent plane at the surface point nearest the fluid particle.
@@ -367,8 +405,10 @@ void SphFluid::compute_forces(const VerletList& list, std::span<const BodyGeomet
       const std::size_t m = list.decode_row(i, row.data());
       const std::size_t m_fluid = fluid_i ? list.fluid_count(i) : 0;
       const GradientRow grad{inv_d, grad_c ? inv_d[i] : 0.0, gout};
+      const auto kernel =
+          far_from_periodic_faces(box_, xi, list.radius(), wrapped) ? plain_row_kernel : row_kernel;
       const RowSums sums =
-          fluid_i ? row_kernel(c, i, {row.data(), m_fluid}, x, v, p, inv_d2, out, grad, rout)
+          fluid_i ? kernel(c, i, {row.data(), m_fluid}, x, v, p, inv_d2, out, grad, rout)
                   : RowSums{};
       Vec3 fi = sums.force, gi = sums.gradient;
       double ri = sums.rate;

@@ -15,26 +15,16 @@
 #include "magsph/neighbour/thread_scratch.hpp"
 #include "magsph/neighbour/verlet_list.hpp"
 #include "magsph/run/simulation.hpp"
+#include "support/sheared_box.hpp"
 
 namespace magsph {
 namespace {
 
 /// A disordered fluid between walls sliding at -+U, with random velocities on top of the
-/// shear: every kind of pair the rate sums, fluid rows listing wall particles and wall rows
-/// listing fluid ones.
+/// shear (stirred): every kind of pair the rate sums, fluid rows listing wall particles and wall
+/// rows listing fluid ones.
 SimulationParams sheared_box(BoxParams::Kind kind) {
-  SimulationParams p;
-  p.box.kind = kind;
-  p.box.lx = p.box.ly = 2.0;
-  p.box.lz = 2.5;
-  p.fluid.dx = 0.25;
-  p.flow.jitter = 0.2;
-  if (kind == BoxParams::Kind::Walls) {
-    p.flow.shear_rate = 0.4;
-    p.flow.initial = FlowParams::Initial::Shear;
-  }
-  p.threads = 1;
-  return p;
+  return testing_support::disordered_box(kind, 2.0, 2.0, 2.5);
 }
 
 ParticleStore stirred(const Simulation& sim) {
