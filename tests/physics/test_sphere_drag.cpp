@@ -29,7 +29,8 @@ struct Drag {
   double k, phi, balance;
 };
 
-Drag drag(int cells, double shifting = 0.0) {
+Drag drag(int cells, double shifting = 0.0,
+          FluidParams::Density density = FluidParams::Density::Summation) {
   SimulationParams p;
   p.box.kind = BoxParams::Kind::Periodic;
   p.fluid.dx = 0.3;
@@ -37,6 +38,7 @@ Drag drag(int cells, double shifting = 0.0) {
   p.fluid.eta0 = 1.0;
   p.flow.body_force = {0.01, 0.0, 0.0};
   p.fluid.shifting = shifting;
+  p.fluid.density = density;
   const double l = p.box.lx;
   BeadSpec b;
   b.center = {l / 2, l / 2, l / 2};
@@ -73,6 +75,20 @@ TEST(SphereDrag, ParticleShiftingMovesTheDragByLessThanTheResolutionError) {
   EXPECT_NEAR(shifted.balance, 1.0, 0.01) << "not steady";
   EXPECT_NEAR(shifted.k / plain.k, 1.0, 0.01);
   EXPECT_NEAR(shifted.k / sangani_acrivos(shifted.phi), 1.0, 0.10);
+}
+
+TEST(SphereDrag, DensityByContinuityGivesTheSummedDensitysDrag) {
+  // The integrated density parts from the summed one only by the time integration, at first
+  // order in dt and in proportion to how much the density changes (docs/MODEL.md, "Density by
+  // continuity"); in this flow past a fixed bead, steady after its start, with the bead's
+  // boundary particles in the continuity sums, the drag moves by 6.5e-7 of itself (K 3.93172
+  // either way). Required: within 1e-4, far below the 3.2% resolution error and the 1% the
+  // shifted drag is held to, with a margin of 150 over the measured difference.
+  const Drag summed = drag(11), integrated = drag(11, 0.0, FluidParams::Density::Continuity);
+  measured("sphere_array_K_continuity_over_summed_minus_1", integrated.k / summed.k - 1.0);
+  EXPECT_NEAR(integrated.balance, 1.0, 0.01) << "not steady";
+  EXPECT_NEAR(integrated.k / summed.k, 1.0, 1e-4);
+  EXPECT_NE(integrated.k, summed.k) << "the two densities are different computations";
 }
 
 } // namespace

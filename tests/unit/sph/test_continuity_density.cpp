@@ -210,5 +210,22 @@ TEST(ContinuityDensity, TracksTheSummedDensityToFirstOrderInTheTimeStep) {
   EXPECT_NEAR(full.apart / half.apart, 2.0, 0.25) << "first order in dt";
 }
 
+TEST(ContinuityDensity, AStateContinuesOnlyInTheDensityModeThatWroteIt) {
+  SimulationParams summed = sheared_box(BoxParams::Kind::Walls), integrated = summed;
+  integrated.fluid.density = FluidParams::Density::Continuity;
+  Simulation a(summed), b(integrated);
+  a.advance(3), b.advance(3);
+  const DynamicState from_a = a.dynamic_state(), from_b = b.dynamic_state();
+  EXPECT_TRUE(from_a.d.empty());
+  ASSERT_EQ(from_b.d.size(), from_b.x.size());
+  EXPECT_THROW(b.restore(from_a), SetupError);
+  EXPECT_THROW(a.restore(from_b), SetupError);
+  Simulation c(integrated);
+  c.restore(from_b); // the densities come back: the next step is b's
+  b.advance(1), c.advance(1);
+  for (std::size_t i = 0; i < from_b.d.size(); ++i)
+    ASSERT_EQ(b.particles().d[i], c.particles().d[i]) << i;
+}
+
 } // namespace
 } // namespace magsph
