@@ -53,15 +53,13 @@ bool far_from_periodic_faces(const Box& box, const Vec3 xi, double margin, bool 
   return true;
 }
 
-/// Whether every position lies in [0, L) in the periodic directions, as Simulation keeps them.
-bool all_wrapped(const Box& box, std::span<const Vec3> x) noexcept {
-  const Vec3 l = box.length();
-  bool in = true;
-  for (const Vec3& p : x)
-    in &= (!box.periodic(0) || (p.x >= 0.0 && p.x < l.x)) &&
-          (!box.periodic(1) || (p.y >= 0.0 && p.y < l.y)) &&
-          (!box.periodic(2) || (p.z >= 0.0 && p.z < l.z));
-  return in;
+/// Whether \p p lies in [0, L) in the periodic directions, as Simulation keeps every position;
+/// the passes check it for all in the loop that zeroes their output.
+bool wrapped_into(const Box& box, const Vec3& p) noexcept {
+  const Vec3& l = box.length();
+  return (!box.periodic(0) || (p.x >= 0.0 && p.x < l.x)) &&
+         (!box.periodic(1) || (p.y >= 0.0 && p.y < l.y)) &&
+         (!box.periodic(2) || (p.z >= 0.0 && p.z < l.z));
 }
 
 /// sum_j W(r_ij) over row i; each W is also added to out[j]. Without Wrap the separations skip
@@ -212,9 +210,11 @@ void SphFluid::compute_density(const VerletList& list, ParticleStore& s,
   const Vec3* x = s.x.data();
   double* d = s.d.data();
   const double w0 = kernel_.self_value();
-  for (std::size_t i = 0; i < n; ++i)
+  bool wrapped = true;
+  for (std::size_t i = 0; i < n; ++i) {
     d[i] = w0;
-  const bool wrapped = all_wrapped(box_, s.x);
+    wrapped &= wrapped_into(box_, x[i]);
+  }
 
 #pragma omp parallel num_threads(scratch.threads())
   {
@@ -323,8 +323,11 @@ void SphFluid::compute_forces(const VerletList& list, std::span<const BodyGeomet
   const bool between_bodies = p_background != 0.0;
   if (!list.split_by_kind())
     throw SetupError("SphFluid::compute_forces: the neighbour list was built without kinds");
-  for (std::size_t i = 0; i < n; ++i)
+  bool wrapped = true;
+  for (std::size_t i = 0; i < n; ++i) {
     a[i] = Vec3{};
+    wrapped &= wrapped_into(box_, x[i]);
+  }
   // The concentration gradient, when asked for, from the same pairs (boundary neighbours of a
   // fluid particle included); boundary entries stay zero.
   Vec3* grad_c = nullptr;
@@ -368,7 +371,6 @@ void SphFluid::compute_forces(const VerletList& list, std::span<const BodyGeomet
   };
   const auto row_kernel = pick.template operator()<true>();
   const auto plain_row_kernel = pick.template operator()<false>();
-  const bool wrapped = all_wrapped(box_, s.x);
 
   // Velocity difference v_i - v_j, with the Morris artificial velocity on the boundary side:
   // d_j is measured behind the tangent plane at the surface point nearest the fluid particle.
