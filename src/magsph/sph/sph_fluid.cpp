@@ -108,8 +108,9 @@ struct GradientRow {
 /// 1 + w K4(e_ij). Gradient: also sum_j W'(r_ij) e_ij / d_j over the row, each pair's
 /// opposite -W'(r_ij) e_ij / d_i going to grad.out[j], from the same pair geometry. Rate:
 /// also the continuity equation's sum_j (r_ij . v_ij) W'(r_ij) / r_ij, each pair's term added
-/// to rate_out[j] too. Without Wrap the AVX-512 blocks skip the minimum image
-/// (far_from_periodic_faces; the portable rest keeps it, to the same bits).
+/// to rate_out[j] too. The portable loop, for builds without AVX-512 and for the isotropic
+/// term (fluid_row_lanes below takes the others); it always takes the minimum image, which
+/// without Wrap gives the same bits (far_from_periodic_faces).
 template <bool Isotropic, bool Gradient, bool Rate, bool Wrap>
 RowSums fluid_row(const FluidPairConstants c, std::size_t i, std::span<const std::uint32_t> row,
                   const Vec3* __restrict x, const Vec3* __restrict v, const double* __restrict p,
@@ -124,83 +125,129 @@ RowSums fluid_row(const FluidPairConstants c, std::size_t i, std::span<const std
   double fx = 0.0, fy = 0.0, fz = 0.0, cx = 0.0, cy = 0.0, cz = 0.0, ri = 0.0;
   constexpr std::size_t kGradient = Gradient ? kChunk : 1; // the gradient's block buffers
   constexpr std::size_t kRate = Rate ? kChunk : 1;         // the rate's block buffer
-#if MAGSPH_LANE_GATHER
-  const detail::PairLaneConstants lanes(c);
-#endif
   for (std::size_t k0 = 0; k0 < m; k0 += kChunk) {
     const std::size_t len = std::min(kChunk, m - k0);
+    const std::uint32_t* block = idx + k0;
     alignas(64) double gx[kChunk], gy[kChunk], gz[kChunk];
     // The concentration gradient's pair terms, to i and to j (unused without Gradient).
     alignas(64) double ix[kGradient], iy[kGradient], iz[kGradient], jx[kGradient], jy[kGradient],
         jz[kGradient];
     alignas(64) double rt[kRate]; // the continuity pair terms (unused without Rate)
-    std::size_t done = 0;         // pairs computed in registers (pair_lanes.hpp)
-#if MAGSPH_LANE_GATHER
-    if constexpr (!Isotropic)
-      for (; done + detail::kGatherLanes <= len; done += detail::kGatherLanes) {
-        const std::uint32_t* block = idx + k0 + done;
-        detail::Lanes3 g;
-        if constexpr (Gradient) {
-          const auto [force, q] = detail::force_and_concentration_lanes<Wrap>(
-              lanes, xi, vi, inv_di2, pi, grad.inv_di, x, v, p, inv_d2, grad.inv_d, block);
-          g = force;
-          _mm512_store_pd(ix + done, q.to_i.x), _mm512_store_pd(iy + done, q.to_i.y);
-          _mm512_store_pd(iz + done, q.to_i.z), _mm512_store_pd(jx + done, q.to_j.x);
-          _mm512_store_pd(jy + done, q.to_j.y), _mm512_store_pd(jz + done, q.to_j.z);
-        } else if constexpr (Rate) {
-          const auto [force, rate] = detail::force_and_rate_lanes<Wrap>(lanes, xi, vi, inv_di2, pi,
-                                                                        x, v, p, inv_d2, block);
-          g = force;
-          _mm512_store_pd(rt + done, rate);
-        } else {
-          g = detail::force_lanes<Wrap>(lanes, xi, vi, inv_di2, pi, x, v, p, inv_d2, block);
-        }
-        _mm512_store_pd(gx + done, g.x), _mm512_store_pd(gy + done, g.y);
-        _mm512_store_pd(gz + done, g.z);
-      }
-#endif
-    const std::size_t rest = len - done;
-    const std::uint32_t* rest_idx = idx + k0 + done;
-    // The other neighbours' data in unit-stride blocks (neighbour_gather.hpp).
+    // The neighbours' data in unit-stride blocks (neighbour_gather.hpp).
     alignas(64) double dx[kChunk], dy[kChunk], dz[kChunk], ux[kChunk], uy[kChunk], uz[kChunk],
         sum_inv[kChunk], sum_p[kChunk], inv_dj[kGradient];
-    gather_differences(xi, rest_idx, rest, x, dx, dy, dz);
-    gather_differences(vi, rest_idx, rest, v, ux, uy, uz);
-    gather_pair_sums(inv_di2, pi, rest_idx, rest, p, inv_d2, sum_inv, sum_p);
+    gather_differences(xi, block, len, x, dx, dy, dz);
+    gather_differences(vi, block, len, v, ux, uy, uz);
+    gather_pair_sums(inv_di2, pi, block, len, p, inv_d2, sum_inv, sum_p);
     if constexpr (Gradient)
-      gather_values(rest_idx, rest, grad.inv_d, inv_dj);
+      gather_values(block, len, grad.inv_d, inv_dj);
 #pragma omp simd
-    for (std::size_t k = 0; k < rest; ++k) {
+    for (std::size_t k = 0; k < len; ++k) {
       // (The separation is built in each call: a named Vec3 here stops GCC vectorising.)
       const Vec3 g = fluid_pair_term<Isotropic>(c, {dx[k], dy[k], dz[k]}, {ux[k], uy[k], uz[k]},
                                                 sum_inv[k], sum_p[k]);
-      gx[done + k] = g.x, gy[done + k] = g.y, gz[done + k] = g.z;
+      gx[k] = g.x, gy[k] = g.y, gz[k] = g.z;
       if constexpr (Gradient) {
         const ConcentrationPair q =
             concentration_pair_term(c, {dx[k], dy[k], dz[k]}, inv_dj[k], grad.inv_di);
-        ix[done + k] = q.to_i.x, iy[done + k] = q.to_i.y, iz[done + k] = q.to_i.z;
-        jx[done + k] = q.to_j.x, jy[done + k] = q.to_j.y, jz[done + k] = q.to_j.z;
+        ix[k] = q.to_i.x, iy[k] = q.to_i.y, iz[k] = q.to_i.z;
+        jx[k] = q.to_j.x, jy[k] = q.to_j.y, jz[k] = q.to_j.z;
       }
       if constexpr (Rate)
-        rt[done + k] = continuity_pair_term(c, {dx[k], dy[k], dz[k]}, {ux[k], uy[k], uz[k]});
+        rt[k] = continuity_pair_term(c, {dx[k], dy[k], dz[k]}, {ux[k], uy[k], uz[k]});
     }
     for (std::size_t k = 0; k < len; ++k) {
       fx += gx[k], fy += gy[k], fz += gz[k];
-      Vec3& o = out[idx[k0 + k]];
+      Vec3& o = out[block[k]];
       o.x -= gx[k], o.y -= gy[k], o.z -= gz[k];
       if constexpr (Gradient) {
         cx += ix[k], cy += iy[k], cz += iz[k];
-        Vec3& q = grad.out[idx[k0 + k]];
+        Vec3& q = grad.out[block[k]];
         q.x -= jx[k], q.y -= jy[k], q.z -= jz[k];
       }
       if constexpr (Rate) {
         ri += rt[k];
-        rate_out[idx[k0 + k]] += rt[k];
+        rate_out[block[k]] += rt[k];
       }
     }
   }
   return {{fx, fy, fz}, {cx, cy, cz}, ri};
 }
+
+#if MAGSPH_LANE_GATHER
+/// fluid_row<false, Gradient, Rate, Wrap> with every pair in AVX-512 registers: a block of
+/// fewer than eight pairs at the end of the row runs on a copy of its indices padded with its
+/// last one, and its extra lanes are dropped. The lanes' results are the portable loop's to the
+/// bit (PairLanes.*) and are summed and scattered in row order, so the row's sums are the
+/// portable ones too.
+template <bool Gradient, bool Rate, bool Wrap>
+RowSums fluid_row_lanes(const FluidPairConstants c, std::size_t i,
+                        std::span<const std::uint32_t> row, const Vec3* __restrict x,
+                        const Vec3* __restrict v, const double* __restrict p,
+                        const double* __restrict inv_d2, Vec3* __restrict out,
+                        const GradientRow grad, double* __restrict rate_out) {
+  static_assert(!(Gradient && Rate), "shifting and continuity exclude each other");
+  using namespace detail;
+  const Vec3 xi = x[i], vi = v[i];
+  const double inv_di2 = inv_d2[i];
+  const double pi = p[i] * inv_di2;
+  const std::uint32_t* idx = row.data();
+  const std::size_t m = row.size();
+  const PairLaneConstants lanes(c);
+  double fx = 0.0, fy = 0.0, fz = 0.0, cx = 0.0, cy = 0.0, cz = 0.0, ri = 0.0;
+  constexpr std::size_t kGradient = Gradient ? kChunk : 1; // the gradient's block buffers
+  constexpr std::size_t kRate = Rate ? kChunk : 1;         // the rate's block buffer
+  for (std::size_t k0 = 0; k0 < m; k0 += kChunk) {
+    const std::size_t len = std::min(kChunk, m - k0);
+    alignas(64) double gx[kChunk], gy[kChunk], gz[kChunk];
+    alignas(64) double ix[kGradient], iy[kGradient], iz[kGradient], jx[kGradient], jy[kGradient],
+        jz[kGradient];
+    alignas(64) double rt[kRate];
+    for (std::size_t b = 0; b < len; b += kGatherLanes) {
+      const std::uint32_t* block = idx + k0 + b;
+      alignas(32) std::uint32_t padded[kGatherLanes];
+      if (const std::size_t left = len - b; left < kGatherLanes) {
+        for (std::size_t k = 0; k < kGatherLanes; ++k)
+          padded[k] = block[std::min(k, left - 1)];
+        block = padded;
+      }
+      Lanes3 g;
+      if constexpr (Gradient) {
+        const auto [force, q] = force_and_concentration_lanes<Wrap>(
+            lanes, xi, vi, inv_di2, pi, grad.inv_di, x, v, p, inv_d2, grad.inv_d, block);
+        g = force;
+        _mm512_store_pd(ix + b, q.to_i.x), _mm512_store_pd(iy + b, q.to_i.y);
+        _mm512_store_pd(iz + b, q.to_i.z), _mm512_store_pd(jx + b, q.to_j.x);
+        _mm512_store_pd(jy + b, q.to_j.y), _mm512_store_pd(jz + b, q.to_j.z);
+      } else if constexpr (Rate) {
+        const auto [force, rate] =
+            force_and_rate_lanes<Wrap>(lanes, xi, vi, inv_di2, pi, x, v, p, inv_d2, block);
+        g = force;
+        _mm512_store_pd(rt + b, rate);
+      } else {
+        g = force_lanes<Wrap>(lanes, xi, vi, inv_di2, pi, x, v, p, inv_d2, block);
+      }
+      _mm512_store_pd(gx + b, g.x), _mm512_store_pd(gy + b, g.y), _mm512_store_pd(gz + b, g.z);
+    }
+    for (std::size_t k = 0; k < len; ++k) {
+      const std::uint32_t j = idx[k0 + k];
+      fx += gx[k], fy += gy[k], fz += gz[k];
+      Vec3& o = out[j];
+      o.x -= gx[k], o.y -= gy[k], o.z -= gz[k];
+      if constexpr (Gradient) {
+        cx += ix[k], cy += iy[k], cz += iz[k];
+        Vec3& q = grad.out[j];
+        q.x -= jx[k], q.y -= jy[k], q.z -= jz[k];
+      }
+      if constexpr (Rate) {
+        ri += rt[k];
+        rate_out[j] += rt[k];
+      }
+    }
+  }
+  return {{fx, fy, fz}, {cx, cy, cz}, ri};
+}
+#endif
 
 } // namespace
 
@@ -360,14 +407,23 @@ void SphFluid::compute_forces(const VerletList& list, std::span<const BodyGeomet
   }
   const double isotropy = params_.isotropy_weight;
   const FluidPairConstants c{box_, kernel_, visc, inv_m, 1e-30 * rc2, isotropy};
-  // The row kernel for the pass's options, with and without the minimum image.
-  const auto pick = [&]<bool Wrap>() {
-    return isotropy != 0.0 ? (grad_c ? &fluid_row<true, true, false, Wrap>
-                                     : (rate ? &fluid_row<true, false, true, Wrap>
-                                             : &fluid_row<true, false, false, Wrap>))
-                           : (grad_c ? &fluid_row<false, true, false, Wrap>
-                                     : (rate ? &fluid_row<false, false, true, Wrap>
-                                             : &fluid_row<false, false, false, Wrap>));
+  // The row kernel for the pass's options, with and without the minimum image: the
+  // isotropic term takes the portable loop, the others the AVX-512 lanes where built.
+  using RowKernel = decltype(&fluid_row<false, false, false, true>);
+  const auto pick = [&]<bool Wrap>() -> RowKernel {
+    if (isotropy != 0.0)
+      return grad_c ? &fluid_row<true, true, false, Wrap>
+                    : (rate ? &fluid_row<true, false, true, Wrap>
+                            : &fluid_row<true, false, false, Wrap>);
+#if MAGSPH_LANE_GATHER
+    return grad_c ? &fluid_row_lanes<true, false, Wrap>
+                  : (rate ? &fluid_row_lanes<false, true, Wrap>
+                          : &fluid_row_lanes<false, false, Wrap>);
+#else
+    return grad_c ? &fluid_row<false, true, false, Wrap>
+                  : (rate ? &fluid_row<false, false, true, Wrap>
+                          : &fluid_row<false, false, false, Wrap>);
+#endif
   };
   const auto row_kernel = pick.template operator()<true>();
   const auto plain_row_kernel = pick.template operator()<false>();

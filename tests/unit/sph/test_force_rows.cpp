@@ -1,0 +1,93 @@
+// The force pass's fluid rows, in AVX-512 lanes where built (the last block of fewer than eight
+// pairs on padded indices) or in the portable loop, give the portable pair terms summed and
+// scattered in row order, bit for bit: a disordered periodic fluid whose rows end in blocks of
+// every length, with and without the continuity rate.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstddef>
+#include <vector>
+
+#include "magsph/neighbour/thread_scratch.hpp"
+#include "magsph/neighbour/verlet_list.hpp"
+#include "magsph/run/simulation.hpp"
+#include "magsph/sph/fluid_pair_term.hpp"
+#include "support/sheared_box.hpp"
+
+namespace magsph {
+namespace {
+
+struct Pass {
+  std::vector<Vec3> a;
+  std::vector<double> rate;
+};
+
+/// What the pass must give, written out: row i's pair terms in row order, each one's opposite
+/// scattered to j as it comes, then the row's sum added to i.
+Pass row_order_reference(const SphFluid& fluid, const Box& box, const VerletList& list,
+                         const ParticleStore& s, bool with_rate) {
+  const double rc2 = fluid.kernel().cutoff() * fluid.kernel().cutoff();
+  const FluidPairConstants c{
+      box, fluid.kernel(), 5.0 * fluid.params().eta0, 1.0 / fluid.params().mass, 1e-30 * rc2, 0.0};
+  Pass out{std::vector<Vec3>(s.size()), std::vector<double>(s.size(), 0.0)};
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const double inv_di2 = s.inv_d2[i], p_over_di2 = s.p[i] * inv_di2;
+    double fx = 0.0, fy = 0.0, fz = 0.0, ri = 0.0;
+    for (const std::uint32_t j : list.row(i)) {
+      const Vec3 d = s.x[i] - s.x[j], u = s.v[i] - s.v[j];
+      const Vec3 g =
+          fluid_pair_term<false>(c, d, u, inv_di2 + s.inv_d2[j], p_over_di2 + s.p[j] * s.inv_d2[j]);
+      fx += g.x, fy += g.y, fz += g.z;
+      out.a[j].x -= g.x, out.a[j].y -= g.y, out.a[j].z -= g.z;
+      if (with_rate) {
+        const double r = continuity_pair_term(c, d, u);
+        ri += r;
+        out.rate[j] += r;
+      }
+    }
+    out.a[i].x += fx, out.a[i].y += fy, out.a[i].z += fz;
+    out.rate[i] += ri;
+  }
+  return out;
+}
+
+TEST(ForceRows, EqualThePortablePairTermsSummedInRowOrder) {
+  const Simulation sim(testing_support::disordered_box(BoxParams::Kind::Periodic, 2.0, 2.0, 2.5));
+  ParticleStore s = sim.particles();
+  for (std::size_t i = 0; i < s.size(); ++i) // a velocity field with every pair moving
+    s.v[i] = Vec3{std::sin(3.0 * s.x[i].z), std::cos(2.0 * s.x[i].x), 0.3 * s.x[i].y};
+  VerletList list(sim.box(), sim.derived().r_cut, 0.1 * sim.params().fluid.dx);
+  list.build(s.x, 1, s.kind);
+  // Rows ending in a block of every length 1..8.
+  std::array<std::size_t, 8> tails{};
+  for (std::size_t i = 0; i < s.size(); ++i)
+    if (const std::size_t m = list.fluid_count(i); m > 0)
+      ++tails[m % 8];
+  for (std::size_t r = 0; r < 8; ++r)
+    EXPECT_GT(tails[r], 0U) << "no row of length " << r << " mod 8";
+
+  ThreadScratch scratch;
+  scratch.resize(1, s.size());
+  sim.fluid().compute_density(list, s, scratch);
+  for (const bool with_rate : {false, true}) {
+    std::vector<double> rate(s.size());
+    ParticleStore pass = s;
+    sim.fluid().compute_forces(list, sim.surfaces(), pass, scratch, nullptr,
+                               with_rate ? std::span<double>(rate) : std::span<double>());
+    const Pass want = row_order_reference(sim.fluid(), sim.box(), list, s, with_rate);
+    std::size_t moving = 0;
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      ASSERT_EQ(pass.a[i].x, want.a[i].x) << i;
+      ASSERT_EQ(pass.a[i].y, want.a[i].y) << i;
+      ASSERT_EQ(pass.a[i].z, want.a[i].z) << i;
+      if (with_rate) {
+        ASSERT_EQ(rate[i], want.rate[i]) << i;
+      }
+      moving += norm2(want.a[i]) > 0.0;
+    }
+    EXPECT_EQ(moving, s.size());
+  }
+}
+
+} // namespace
+} // namespace magsph
