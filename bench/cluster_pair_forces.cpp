@@ -105,13 +105,12 @@ void ClusterPairForces::build(std::span<const Vec3> x) {
 }
 
 void ClusterPairForces::compute(std::span<const Vec3> x, std::span<const Vec3> v,
-                                std::span<const double> p, std::span<const double> inv_d2,
-                                std::span<Vec3> a) {
+                                std::span<const PairFactors> f, std::span<Vec3> a) {
   for (std::size_t i = 0; i < particles_; ++i) {
     const auto s = static_cast<std::size_t>(slot_of_[i]);
     sx_[s] = x[i].x, sy_[s] = x[i].y, sz_[s] = x[i].z;
     svx_[s] = v[i].x, svy_[s] = v[i].y, svz_[s] = v[i].z;
-    sp_[s] = p[i] * inv_d2[i], sd_[s] = inv_d2[i];
+    sp_[s] = f[i].p_over_d2, sd_[s] = f[i].inv_d2;
   }
   // Padding takes its cluster's first particle's position (a finite r_ij; masked anyway).
   for (std::size_t c = 0; c < clusters_; ++c)

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "magsph/core/box.hpp"
+#include "magsph/core/particle_store.hpp"
 #include "magsph/core/vec3.hpp"
 #include "magsph/sph/quintic_kernel.hpp"
 
@@ -32,9 +33,9 @@ public:
   void build(std::span<const Vec3> x);
 
   /// The fluid-fluid accelerations of eq. (1) into \p a (overwritten), from the positions,
-  /// velocities, pressures and 1/d^2 of the particles (in their own order).
-  void compute(std::span<const Vec3> x, std::span<const Vec3> v, std::span<const double> p,
-               std::span<const double> inv_d2, std::span<Vec3> a);
+  /// velocities, 1/d^2 and P/d^2 of the particles (in their own order).
+  void compute(std::span<const Vec3> x, std::span<const Vec3> v, std::span<const PairFactors> f,
+               std::span<Vec3> a);
 
   /// Particle pairs evaluated (masked lanes included) per particle, both directions counted.
   double candidates_per_particle() const noexcept;

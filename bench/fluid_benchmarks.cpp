@@ -42,7 +42,7 @@ void BM_DensityPass(benchmark::State& st) {
   PassSetup s(st.range(0), thread_arg(st));
   for (auto _ : st) {
     s.fluid.compute_density(s.list, s.state.particles, s.scratch);
-    benchmark::DoNotOptimize(s.state.particles.p.data());
+    benchmark::DoNotOptimize(s.state.particles.factors.data());
     benchmark::ClobberMemory();
   }
   report(st, s.state.particles.size(), thread_arg(st), s.list.pair_count(), s.bytes());
@@ -109,7 +109,7 @@ void BM_ForcePassClusters(benchmark::State& st) {
   clusters.build(ps.x);
   std::vector<Vec3> a(ps.size());
   for (auto _ : st) {
-    clusters.compute(ps.x, ps.v, ps.p, ps.inv_d2, a);
+    clusters.compute(ps.x, ps.v, ps.factors, a);
     benchmark::DoNotOptimize(a.data());
     benchmark::ClobberMemory();
   }

@@ -49,7 +49,7 @@ TEST(OutputRoundTrip, SnapshotHoldsEveryField) {
     ASSERT_EQ(x[i].x, s.x[i].x);
     ASSERT_EQ(v[i].z, s.v[i].z);
     ASSERT_EQ(rho[i], sim.derived().mass * s.d[i]);
-    ASSERT_EQ(p[i], s.p[i]);
+    ASSERT_EQ(p[i], sim.fluid().pressure(s.d[i]));
     ASSERT_EQ(kind[i], static_cast<std::uint8_t>(s.kind[i]));
     ASSERT_EQ(surface[i], s.surface[i]);
   }

@@ -16,17 +16,23 @@ namespace magsph {
 /// to a body (a wall, later a bead) and move with it.
 enum class Kind : std::uint8_t { Fluid = 0, Boundary = 1 };
 
+/// What the force pass reads of a particle's density, cached by the density pass, in one
+/// 16-byte record so that a block of neighbours takes one load each for both.
+struct PairFactors {
+  double inv_d2 = 0.0;    ///< 1/d^2 [L^6]
+  double p_over_d2 = 0.0; ///< P/d^2 [M L^5 T^-2], P the equation of state's pressure
+};
+
 /// Surface index of a fluid particle.
 inline constexpr std::int32_t kNoSurface = -1;
 
 struct ParticleStore {
-  std::vector<Vec3> x;        ///< position [L]
-  std::vector<Vec3> v;        ///< velocity [L T^-1] (fluid); rigid velocity of the body (boundary)
-  std::vector<Vec3> a;        ///< acceleration from the last force pass [L T^-2]
-  std::vector<double> d;      ///< number density sum_j W_ij [L^-3]
-  std::vector<double> p;      ///< pressure [M L^-1 T^-2]
-  std::vector<double> inv_d2; ///< 1/d^2 [L^6], cached by the density pass for the force pass
-  std::vector<double> depth;  ///< boundary particles: distance inside the body surface [L]
+  std::vector<Vec3> x;   ///< position [L]
+  std::vector<Vec3> v;   ///< velocity [L T^-1] (fluid); rigid velocity of the body (boundary)
+  std::vector<Vec3> a;   ///< acceleration from the last force pass [L T^-2]
+  std::vector<double> d; ///< number density sum_j W_ij [L^-3]
+  std::vector<PairFactors> factors; ///< 1/d^2 and P/d^2, cached by the density pass
+  std::vector<double> depth;        ///< boundary particles: distance inside the body surface [L]
   std::vector<Kind> kind;
   std::vector<std::int32_t>
       surface; ///< surface (plane or sphere) of a boundary particle, kNoSurface for fluid

@@ -138,8 +138,12 @@ void SnapshotSampler::write(const Simulation& sim) {
         rho[i] = sim.derived().mass * s.d[i];
       f.write_dataset("/particles/rho", std::span<const double>(rho), opt);
     }
-    if (has(fields_, "pressure"))
-      f.write_dataset("/particles/p", std::span<const double>(s.p), opt);
+    if (has(fields_, "pressure")) {
+      std::vector<double> p(s.size());
+      for (std::size_t i = 0; i < s.size(); ++i)
+        p[i] = sim.fluid().pressure(s.d[i]);
+      f.write_dataset("/particles/p", std::span<const double>(p), opt);
+    }
     if (has(fields_, "kind")) {
       std::vector<std::uint8_t> kind(s.size());
       for (std::size_t i = 0; i < s.size(); ++i)

@@ -16,6 +16,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "magsph/core/particle_store.hpp"
 #include "magsph/core/vec3.hpp"
 
 #if defined(__AVX512F__) && defined(__AVX512VL__)
@@ -78,18 +79,27 @@ inline Lanes3 difference_lanes(const Vec3 a, const Vec3* base, const std::uint32
           _mm512_sub_pd(_mm512_set1_pd(a.z), b.z)};
 }
 
-/// The force pass's two pair sums for k = 0..7 (a block of gather_pair_sums).
+/// The force pass's two pair sums for k = 0..7 (a block of gather_pair_sums): each j's
+/// PairFactors record in one 128-bit load, two 256-bit and one 512-bit insert a quarter, and
+/// the even and odd doubles apart by one two-source permute each.
 struct PairSumLanes {
   __m512d sum_inv, sum_p;
 };
+static_assert(sizeof(PairFactors) == 2 * sizeof(double) && offsetof(PairFactors, p_over_d2) == 8,
+              "a PairFactors record is loaded as two packed doubles");
 inline PairSumLanes pair_sum_lanes(const double inv_di2, const double p_over_di2,
-                                   const std::uint32_t* idx, const double* p,
-                                   const double* inv_d2) noexcept {
-  const __m256i j8 = load_indices(idx);
-  const __m512d inv_j = _mm512_i32gather_pd(j8, inv_d2, 8);
-  const __m512d p_j = _mm512_i32gather_pd(j8, p, 8);
-  return {_mm512_add_pd(_mm512_set1_pd(inv_di2), inv_j),
-          _mm512_add_pd(_mm512_set1_pd(p_over_di2), _mm512_mul_pd(p_j, inv_j))};
+                                   const std::uint32_t* idx, const PairFactors* f) noexcept {
+  const auto two = [&](int a, int b) {
+    return _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(&f[idx[a]].inv_d2)),
+                                _mm_loadu_pd(&f[idx[b]].inv_d2), 1);
+  };
+  // lo = [1/d0^2 P0/d0^2 ... 1/d3^2 P3/d3^2], hi the same for 4..7
+  const __m512d lo = _mm512_insertf64x4(_mm512_castpd256_pd512(two(0, 1)), two(2, 3), 1);
+  const __m512d hi = _mm512_insertf64x4(_mm512_castpd256_pd512(two(4, 5)), two(6, 7), 1);
+  const __m512i even = _mm512_setr_epi64(0, 2, 4, 6, 8, 10, 12, 14);
+  const __m512i odd = _mm512_setr_epi64(1, 3, 5, 7, 9, 11, 13, 15);
+  return {_mm512_add_pd(_mm512_set1_pd(inv_di2), _mm512_permutex2var_pd(lo, even, hi)),
+          _mm512_add_pd(_mm512_set1_pd(p_over_di2), _mm512_permutex2var_pd(lo, odd, hi))};
 }
 #endif
 
@@ -127,24 +137,23 @@ MAGSPH_SCALAR_LOOPS inline void gather_values(const std::uint32_t* __restrict id
 }
 
 /// The force pass's two pair sums for k < len, j = idx[k]:
-///   sum_inv_k = inv_di2 + inv_d2[j]          (1/d_i^2 + 1/d_j^2)
-///   sum_p_k   = p_over_di2 + p[j] inv_d2[j]  (P_i/d_i^2 + P_j/d_j^2)
+///   sum_inv_k = inv_di2 + f[j].inv_d2        (1/d_i^2 + 1/d_j^2)
+///   sum_p_k   = p_over_di2 + f[j].p_over_d2  (P_i/d_i^2 + P_j/d_j^2)
 MAGSPH_SCALAR_LOOPS inline void
 gather_pair_sums(const double inv_di2, const double p_over_di2, const std::uint32_t* __restrict idx,
-                 const std::size_t len, const double* __restrict p, const double* __restrict inv_d2,
-                 double* __restrict sum_inv, double* __restrict sum_p) noexcept {
+                 const std::size_t len, const PairFactors* __restrict f, double* __restrict sum_inv,
+                 double* __restrict sum_p) noexcept {
   std::size_t k = 0;
 #if MAGSPH_LANE_GATHER
   for (; k + detail::kGatherLanes <= len; k += detail::kGatherLanes) {
-    const detail::PairSumLanes o = detail::pair_sum_lanes(inv_di2, p_over_di2, idx + k, p, inv_d2);
+    const detail::PairSumLanes o = detail::pair_sum_lanes(inv_di2, p_over_di2, idx + k, f);
     _mm512_storeu_pd(sum_inv + k, o.sum_inv), _mm512_storeu_pd(sum_p + k, o.sum_p);
   }
 #endif
   for (; k < len; ++k) {
-    const std::uint32_t j = idx[k];
-    const double inv_j = inv_d2[j];
-    sum_inv[k] = inv_di2 + inv_j;
-    sum_p[k] = p_over_di2 + p[j] * inv_j;
+    const PairFactors& fj = f[idx[k]];
+    sum_inv[k] = inv_di2 + fj.inv_d2;
+    sum_p[k] = p_over_di2 + fj.p_over_d2;
   }
 }
 

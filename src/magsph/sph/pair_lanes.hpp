@@ -116,11 +116,10 @@ inline Lanes3 force_terms(const PairLaneConstants& c, const PairGeometryLanes& g
 template <bool Wrap = true>
 inline Lanes3 force_lanes(const PairLaneConstants& c, const Vec3 xi, const Vec3 vi,
                           const double inv_di2, const double p_over_di2, const Vec3* x,
-                          const Vec3* v, const double* p, const double* inv_d2,
-                          const std::uint32_t* idx) noexcept {
+                          const Vec3* v, const PairFactors* f, const std::uint32_t* idx) noexcept {
   const Lanes3 r = separations<Wrap>(c, xi, x, idx);
   const Lanes3 u = difference_lanes(vi, v, idx);
-  const PairSumLanes sums = pair_sum_lanes(inv_di2, p_over_di2, idx, p, inv_d2);
+  const PairSumLanes sums = pair_sum_lanes(inv_di2, p_over_di2, idx, f);
   return force_terms(c, pair_geometry(c, r), dot(r, u), sums);
 }
 
@@ -133,11 +132,11 @@ struct ForceAndRateLanes {
 template <bool Wrap = true>
 inline ForceAndRateLanes
 force_and_rate_lanes(const PairLaneConstants& c, const Vec3 xi, const Vec3 vi, const double inv_di2,
-                     const double p_over_di2, const Vec3* x, const Vec3* v, const double* p,
-                     const double* inv_d2, const std::uint32_t* idx) noexcept {
+                     const double p_over_di2, const Vec3* x, const Vec3* v, const PairFactors* f,
+                     const std::uint32_t* idx) noexcept {
   const Lanes3 r = separations<Wrap>(c, xi, x, idx);
   const Lanes3 u = difference_lanes(vi, v, idx);
-  const PairSumLanes sums = pair_sum_lanes(inv_di2, p_over_di2, idx, p, inv_d2);
+  const PairSumLanes sums = pair_sum_lanes(inv_di2, p_over_di2, idx, f);
   const PairGeometryLanes g = pair_geometry(c, r);
   const __m512d ru = dot(r, u);
   return {force_terms(c, g, ru, sums), mul(mul(ru, g.wp), g.inv_r)};
@@ -166,11 +165,11 @@ template <bool Wrap = true>
 inline ForceAndConcentrationLanes
 force_and_concentration_lanes(const PairLaneConstants& c, const Vec3 xi, const Vec3 vi,
                               const double inv_di2, const double p_over_di2, const double inv_di,
-                              const Vec3* x, const Vec3* v, const double* p, const double* inv_d2,
+                              const Vec3* x, const Vec3* v, const PairFactors* f,
                               const double* inv_d, const std::uint32_t* idx) noexcept {
   const Lanes3 r = separations<Wrap>(c, xi, x, idx);
   const Lanes3 u = difference_lanes(vi, v, idx);
-  const PairSumLanes sums = pair_sum_lanes(inv_di2, p_over_di2, idx, p, inv_d2);
+  const PairSumLanes sums = pair_sum_lanes(inv_di2, p_over_di2, idx, f);
   const __m512d inv_dj = _mm512_i32gather_pd(load_indices(idx), inv_d, 8);
   const PairGeometryLanes g = pair_geometry(c, r);
   return {force_terms(c, g, dot(r, u), sums), concentration_lanes(g, inv_di, inv_dj)};

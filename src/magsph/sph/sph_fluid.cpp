@@ -113,13 +113,13 @@ struct GradientRow {
 /// without Wrap gives the same bits (far_from_periodic_faces).
 template <bool Isotropic, bool Gradient, bool Rate, bool Wrap>
 RowSums fluid_row(const FluidPairConstants c, std::size_t i, std::span<const std::uint32_t> row,
-                  const Vec3* __restrict x, const Vec3* __restrict v, const double* __restrict p,
-                  const double* __restrict inv_d2, Vec3* __restrict out, const GradientRow grad,
+                  const Vec3* __restrict x, const Vec3* __restrict v,
+                  const PairFactors* __restrict f, Vec3* __restrict out, const GradientRow grad,
                   double* __restrict rate_out) {
   static_assert(!(Gradient && Rate), "shifting and continuity exclude each other");
   const Vec3 xi = x[i], vi = v[i];
-  const double inv_di2 = inv_d2[i];
-  const double pi = p[i] * inv_di2;
+  const double inv_di2 = f[i].inv_d2;
+  const double pi = f[i].p_over_d2;
   const std::uint32_t* idx = row.data();
   const std::size_t m = row.size();
   double fx = 0.0, fy = 0.0, fz = 0.0, cx = 0.0, cy = 0.0, cz = 0.0, ri = 0.0;
@@ -138,7 +138,7 @@ RowSums fluid_row(const FluidPairConstants c, std::size_t i, std::span<const std
         sum_inv[kChunk], sum_p[kChunk], inv_dj[kGradient];
     gather_differences(xi, block, len, x, dx, dy, dz);
     gather_differences(vi, block, len, v, ux, uy, uz);
-    gather_pair_sums(inv_di2, pi, block, len, p, inv_d2, sum_inv, sum_p);
+    gather_pair_sums(inv_di2, pi, block, len, f, sum_inv, sum_p);
     if constexpr (Gradient)
       gather_values(block, len, grad.inv_d, inv_dj);
 #pragma omp simd
@@ -183,14 +183,13 @@ RowSums fluid_row(const FluidPairConstants c, std::size_t i, std::span<const std
 template <bool Gradient, bool Rate, bool Wrap>
 RowSums fluid_row_lanes(const FluidPairConstants c, std::size_t i,
                         std::span<const std::uint32_t> row, const Vec3* __restrict x,
-                        const Vec3* __restrict v, const double* __restrict p,
-                        const double* __restrict inv_d2, Vec3* __restrict out,
-                        const GradientRow grad, double* __restrict rate_out) {
+                        const Vec3* __restrict v, const PairFactors* __restrict f,
+                        Vec3* __restrict out, const GradientRow grad, double* __restrict rate_out) {
   static_assert(!(Gradient && Rate), "shifting and continuity exclude each other");
   using namespace detail;
   const Vec3 xi = x[i], vi = v[i];
-  const double inv_di2 = inv_d2[i];
-  const double pi = p[i] * inv_di2;
+  const double inv_di2 = f[i].inv_d2;
+  const double pi = f[i].p_over_d2;
   const std::uint32_t* idx = row.data();
   const std::size_t m = row.size();
   const PairLaneConstants lanes(c);
@@ -214,18 +213,18 @@ RowSums fluid_row_lanes(const FluidPairConstants c, std::size_t i,
       Lanes3 g;
       if constexpr (Gradient) {
         const auto [force, q] = force_and_concentration_lanes<Wrap>(
-            lanes, xi, vi, inv_di2, pi, grad.inv_di, x, v, p, inv_d2, grad.inv_d, block);
+            lanes, xi, vi, inv_di2, pi, grad.inv_di, x, v, f, grad.inv_d, block);
         g = force;
         _mm512_store_pd(ix + b, q.to_i.x), _mm512_store_pd(iy + b, q.to_i.y);
         _mm512_store_pd(iz + b, q.to_i.z), _mm512_store_pd(jx + b, q.to_j.x);
         _mm512_store_pd(jy + b, q.to_j.y), _mm512_store_pd(jz + b, q.to_j.z);
       } else if constexpr (Rate) {
         const auto [force, rate] =
-            force_and_rate_lanes<Wrap>(lanes, xi, vi, inv_di2, pi, x, v, p, inv_d2, block);
+            force_and_rate_lanes<Wrap>(lanes, xi, vi, inv_di2, pi, x, v, f, block);
         g = force;
         _mm512_store_pd(rt + b, rate);
       } else {
-        g = force_lanes<Wrap>(lanes, xi, vi, inv_di2, pi, x, v, p, inv_d2, block);
+        g = force_lanes<Wrap>(lanes, xi, vi, inv_di2, pi, x, v, f, block);
       }
       _mm512_store_pd(gx + b, g.x), _mm512_store_pd(gy + b, g.y), _mm512_store_pd(gz + b, g.z);
     }
@@ -285,8 +284,8 @@ void SphFluid::pressures(ParticleStore& s) const {
   const double* d = s.d.data();
 #pragma omp for schedule(static)
   for (std::size_t i = 0; i < s.size(); ++i) {
-    s.p[i] = eos_.pressure(params_.mass * d[i]);
-    s.inv_d2[i] = 1.0 / (d[i] * d[i]);
+    const double inv_d2 = 1.0 / (d[i] * d[i]);
+    s.factors[i] = {inv_d2, pressure(d[i]) * inv_d2};
   }
 }
 
@@ -338,12 +337,12 @@ PairForce SphFluid::fluid_pair_force(const ParticleStore& s, std::size_t i,
     return {};
   const double inv_r = 1.0 / std::sqrt(r2);
   const double wp_over_r = kernel_.derivative(r2 * inv_r) * inv_r;
-  double visc = (kDimensions + 2.0) * params_.eta0 * (s.inv_d2[i] + s.inv_d2[j]) *
+  double visc = (kDimensions + 2.0) * params_.eta0 * (s.factors[i].inv_d2 + s.factors[j].inv_d2) *
                 dot(rij, s.v[i] - s.v[j]) * inv_r * inv_r;
   if (params_.isotropy_weight != 0.0)
     visc *= 1.0 + params_.isotropy_weight * cubic_harmonic(rij.x, rij.y, rij.z, inv_r * inv_r);
-  const double pressure = -(s.p[i] * s.inv_d2[i] + s.p[j] * s.inv_d2[j]);
-  return {rij * (pressure * wp_over_r), rij * (visc * wp_over_r)};
+  const double pressure_term = -(s.factors[i].p_over_d2 + s.factors[j].p_over_d2);
+  return {rij * (pressure_term * wp_over_r), rij * (visc * wp_over_r)};
 }
 
 void SphFluid::compute_forces(const VerletList& list, std::span<const BodyGeometry> surfaces,
@@ -353,8 +352,7 @@ void SphFluid::compute_forces(const VerletList& list, std::span<const BodyGeomet
   const std::size_t n = s.size();
   const Vec3* x = s.x.data();
   const Vec3* v = s.v.data();
-  const double* p = s.p.data();
-  const double* inv_d2 = s.inv_d2.data();
+  const PairFactors* factors = s.factors.data();
   const Kind* kind = s.kind.data();
   const std::int32_t* surface = s.surface.data();
   const double* depth = s.depth.data();
@@ -459,15 +457,14 @@ void SphFluid::compute_forces(const VerletList& list, std::span<const BodyGeomet
     for (std::size_t i = 0; i < n; ++i) {
       const Vec3 xi = x[i];
       const bool fluid_i = kind[i] == Kind::Fluid;
-      const double inv_di2 = inv_d2[i];
+      const double inv_di2 = factors[i].inv_d2;
       const std::size_t m = list.decode_row(i, row.data());
       const std::size_t m_fluid = fluid_i ? list.fluid_count(i) : 0;
       const GradientRow grad{inv_d, grad_c ? inv_d[i] : 0.0, gout};
       const auto kernel =
           far_from_periodic_faces(box_, xi, list.radius(), wrapped) ? plain_row_kernel : row_kernel;
       const RowSums sums =
-          fluid_i ? kernel(c, i, {row.data(), m_fluid}, x, v, p, inv_d2, out, grad, rout)
-                  : RowSums{};
+          fluid_i ? kernel(c, i, {row.data(), m_fluid}, x, v, factors, out, grad, rout) : RowSums{};
       Vec3 fi = sums.force, gi = sums.gradient;
       double ri = sums.rate;
       // Pairs with a boundary particle on either side: Morris no-slip, or the background
@@ -490,8 +487,8 @@ void SphFluid::compute_forces(const VerletList& list, std::span<const BodyGeomet
         }
         if (!fluid_i && !fluid_j) {
           const double r = std::sqrt(r2);
-          const Vec3 f =
-              rij * (-p_background * (inv_di2 + inv_d2[j]) * kernel_.derivative(r) / r * inv_m);
+          const Vec3 f = rij * (-p_background * (inv_di2 + factors[j].inv_d2) *
+                                kernel_.derivative(r) / r * inv_m);
           fi += f;
           out[j] -= f;
           continue;
@@ -507,11 +504,11 @@ void SphFluid::compute_forces(const VerletList& list, std::span<const BodyGeomet
           else
             rout[j] += term;
         }
-        const double inv_dj2 = inv_d2[j];
+        const double inv_dj2 = factors[j].inv_d2;
         const double weight =
             isotropy != 0.0 ? 1.0 + isotropy * cubic_harmonic(rij.x, rij.y, rij.z, inv_r * inv_r)
                             : 1.0;
-        const double scale = (-(p[i] * inv_di2 + p[j] * inv_dj2) +
+        const double scale = (-(factors[i].p_over_d2 + factors[j].p_over_d2) +
                               visc * weight * (inv_di2 + inv_dj2) * dot(rij, vij) * inv_r * inv_r) *
                              wp * inv_r * inv_m;
         const Vec3 f = rij * scale;

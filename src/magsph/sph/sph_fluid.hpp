@@ -89,12 +89,16 @@ public:
   /// diagnostics that need the two terms apart (diagnostics/stress_planes.hpp).
   PairForce fluid_pair_force(const ParticleStore& s, std::size_t i, std::size_t j) const noexcept;
 
+  /// The equation of state's pressure at number density \p d [M L^-1 T^-2], as the passes
+  /// take it.
+  double pressure(double d) const noexcept { return eos_.pressure(params_.mass * d); }
+
   const QuinticKernel& kernel() const noexcept { return kernel_; }
   const EquationOfState& eos() const noexcept { return eos_; }
   const SphFluidParams& params() const noexcept { return params_; }
 
 private:
-  /// p and 1/d^2 of every particle from its d (inside a parallel region).
+  /// 1/d^2 and P/d^2 of every particle from its d (inside a parallel region).
   void pressures(ParticleStore& s) const;
 
   Box box_;

@@ -156,10 +156,13 @@ TEST(BoundaryDensity, SumsTheBoundaryParticlesAndKeepsTheFluids) {
     for (std::size_t i = 0; i < part.size(); ++i) {
       if (part.kind[i] == Kind::Fluid) {
         ASSERT_EQ(part.d[i], 7.0 + 1e-3 * static_cast<double>(i % 5)) << "fluid " << i;
-        EXPECT_EQ(part.p[i], sim.fluid().eos().pressure(sim.derived().mass * part.d[i]));
+        const double inv_d2 = 1.0 / (part.d[i] * part.d[i]);
+        EXPECT_EQ(part.factors[i].inv_d2, inv_d2);
+        EXPECT_EQ(part.factors[i].p_over_d2,
+                  sim.fluid().eos().pressure(sim.derived().mass * part.d[i]) * inv_d2);
       } else {
         ASSERT_NEAR(part.d[i], full.d[i], 1e-13 * full.d[i]) << "boundary " << i;
-        EXPECT_EQ(part.inv_d2[i], 1.0 / (part.d[i] * part.d[i]));
+        EXPECT_EQ(part.factors[i].inv_d2, 1.0 / (part.d[i] * part.d[i]));
         ++boundary;
       }
     }

@@ -31,12 +31,12 @@ Pass row_order_reference(const SphFluid& fluid, const Box& box, const VerletList
       box, fluid.kernel(), 5.0 * fluid.params().eta0, 1.0 / fluid.params().mass, 1e-30 * rc2, 0.0};
   Pass out{std::vector<Vec3>(s.size()), std::vector<double>(s.size(), 0.0)};
   for (std::size_t i = 0; i < s.size(); ++i) {
-    const double inv_di2 = s.inv_d2[i], p_over_di2 = s.p[i] * inv_di2;
+    const double inv_di2 = s.factors[i].inv_d2, p_over_di2 = s.factors[i].p_over_d2;
     double fx = 0.0, fy = 0.0, fz = 0.0, ri = 0.0;
     for (const std::uint32_t j : list.row(i)) {
       const Vec3 d = s.x[i] - s.x[j], u = s.v[i] - s.v[j];
-      const Vec3 g =
-          fluid_pair_term<false>(c, d, u, inv_di2 + s.inv_d2[j], p_over_di2 + s.p[j] * s.inv_d2[j]);
+      const Vec3 g = fluid_pair_term<false>(c, d, u, inv_di2 + s.factors[j].inv_d2,
+                                            p_over_di2 + s.factors[j].p_over_d2);
       fx += g.x, fy += g.y, fz += g.z;
       out.a[j].x -= g.x, out.a[j].y -= g.y, out.a[j].z -= g.z;
       if (with_rate) {

@@ -14,7 +14,7 @@ namespace {
 
 struct Data {
   std::vector<Vec3> x;
-  std::vector<double> p, inv_d2;
+  std::vector<PairFactors> f;
   std::vector<std::uint32_t> idx;
 };
 
@@ -27,8 +27,7 @@ Data make_data(std::size_t n) {
   Data d;
   for (std::size_t i = 0; i < n; ++i) {
     d.x.push_back({u(rng), u(rng), u(rng)});
-    d.p.push_back(u(rng));
-    d.inv_d2.push_back(u(rng) + 6.0);
+    d.f.push_back({u(rng) + 6.0, u(rng)});
   }
   const auto last = static_cast<std::uint32_t>(n - 1);
   d.idx = {last, 3, 0, 17, 9, 30, 12, 5, 22, 1, 36, 14, 8, 27, 2, 19, 33, 6, 11, 25, last};
@@ -55,12 +54,12 @@ TEST(NeighbourGather, PairSumsMatchScalarReadsForEveryLengthAndLane) {
   const double inv_di2 = 0.81, p_over_di2 = -2.25;
   for (std::size_t len = 0; len <= d.idx.size(); ++len) {
     std::vector<double> sum_inv(len), sum_p(len);
-    gather_pair_sums(inv_di2, p_over_di2, d.idx.data(), len, d.p.data(), d.inv_d2.data(),
-                     sum_inv.data(), sum_p.data());
+    gather_pair_sums(inv_di2, p_over_di2, d.idx.data(), len, d.f.data(), sum_inv.data(),
+                     sum_p.data());
     for (std::size_t k = 0; k < len; ++k) {
       const std::uint32_t j = d.idx[k];
-      ASSERT_EQ(sum_inv[k], inv_di2 + d.inv_d2[j]) << "len " << len << " lane " << k;
-      ASSERT_EQ(sum_p[k], p_over_di2 + d.p[j] * d.inv_d2[j]) << "len " << len << " lane " << k;
+      ASSERT_EQ(sum_inv[k], inv_di2 + d.f[j].inv_d2) << "len " << len << " lane " << k;
+      ASSERT_EQ(sum_p[k], p_over_di2 + d.f[j].p_over_d2) << "len " << len << " lane " << k;
     }
   }
 }

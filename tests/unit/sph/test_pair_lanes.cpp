@@ -18,7 +18,8 @@ namespace {
 #if MAGSPH_LANE_GATHER
 struct Particles {
   std::vector<Vec3> x, v;
-  std::vector<double> p, inv_d2;
+  std::vector<PairFactors> f;
+  std::vector<double> inv_d; // the concentration lanes' 1/d (any positive values will do)
 };
 
 // n particles spread over a box 2 r_cut wide, so that about half of all pairs lie within the
@@ -30,8 +31,9 @@ Particles make_particles(std::size_t n, const Vec3& length) {
   for (std::size_t i = 0; i < n; ++i) {
     s.x.push_back({length.x * u(rng), length.y * u(rng), length.z * u(rng)});
     s.v.push_back({u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5});
-    s.p.push_back(2.0 * u(rng) - 0.5);
-    s.inv_d2.push_back(0.8 + 0.4 * u(rng));
+    const double p = 2.0 * u(rng) - 0.5, inv_d2 = 0.8 + 0.4 * u(rng);
+    s.f.push_back({inv_d2, p * inv_d2});
+    s.inv_d.push_back(inv_d2);
   }
   s.x[1] = s.x[0];
   return s;
@@ -48,17 +50,16 @@ void expect_lanes_equal_pair_terms(const Box& box) {
     std::uint32_t idx[8];
     for (std::uint32_t k = 0; k < 8; ++k)
       idx[k] = i + 1 + k;
-    const double inv_di2 = s.inv_d2[i], p_over_di2 = s.p[i] * inv_di2;
-    const detail::Lanes3 g =
-        detail::force_lanes(lanes, s.x[i], s.v[i], inv_di2, p_over_di2, s.x.data(), s.v.data(),
-                            s.p.data(), s.inv_d2.data(), idx);
+    const double inv_di2 = s.f[i].inv_d2, p_over_di2 = s.f[i].p_over_d2;
+    const detail::Lanes3 g = detail::force_lanes(lanes, s.x[i], s.v[i], inv_di2, p_over_di2,
+                                                 s.x.data(), s.v.data(), s.f.data(), idx);
     alignas(64) double gx[8], gy[8], gz[8];
     _mm512_store_pd(gx, g.x), _mm512_store_pd(gy, g.y), _mm512_store_pd(gz, g.z);
     for (std::size_t k = 0; k < 8; ++k) {
       const std::uint32_t j = idx[k];
       const Vec3 d = s.x[i] - s.x[j];
-      const Vec3 want = fluid_pair_term<false>(c, d, s.v[i] - s.v[j], inv_di2 + s.inv_d2[j],
-                                               p_over_di2 + s.p[j] * s.inv_d2[j]);
+      const Vec3 want = fluid_pair_term<false>(c, d, s.v[i] - s.v[j], inv_di2 + s.f[j].inv_d2,
+                                               p_over_di2 + s.f[j].p_over_d2);
       ASSERT_EQ(gx[k], want.x) << "i " << i << " j " << j;
       ASSERT_EQ(gy[k], want.y) << "i " << i << " j " << j;
       ASSERT_EQ(gz[k], want.z) << "i " << i << " j " << j;
@@ -96,10 +97,9 @@ template <class Check> void for_each_block(const Box& box, Check check) {
 void expect_force_part_equals_force_lanes(const detail::PairLaneConstants& lanes,
                                           const Particles& s, std::uint32_t i,
                                           const std::uint32_t* idx, const detail::Lanes3& force) {
-  const double inv_di2 = s.inv_d2[i], p_over_di2 = s.p[i] * inv_di2;
-  const detail::Lanes3 alone =
-      detail::force_lanes(lanes, s.x[i], s.v[i], inv_di2, p_over_di2, s.x.data(), s.v.data(),
-                          s.p.data(), s.inv_d2.data(), idx);
+  const double inv_di2 = s.f[i].inv_d2, p_over_di2 = s.f[i].p_over_d2;
+  const detail::Lanes3 alone = detail::force_lanes(lanes, s.x[i], s.v[i], inv_di2, p_over_di2,
+                                                   s.x.data(), s.v.data(), s.f.data(), idx);
   alignas(64) double f[2][8];
   for (const auto& [a, b] :
        {std::pair{force.x, alone.x}, std::pair{force.y, alone.y}, std::pair{force.z, alone.z}}) {
@@ -110,15 +110,15 @@ void expect_force_part_equals_force_lanes(const detail::PairLaneConstants& lanes
 }
 
 // Every lane of force_and_concentration_lanes against concentration_pair_term and force_lanes,
-// with the inverse densities taken from inv_d2 (any positive values will do).
+// with the inverse densities of Particles::inv_d.
 void expect_concentration_lanes_equal_pair_terms(const Box& box) {
   std::size_t nonzero = 0;
   for_each_block(box, [&](const FluidPairConstants& c, const detail::PairLaneConstants& lanes,
                           const Particles& s, std::uint32_t i, const std::uint32_t* idx) {
-    const double inv_di2 = s.inv_d2[i], p_over_di2 = s.p[i] * inv_di2;
+    const double inv_di2 = s.f[i].inv_d2, p_over_di2 = s.f[i].p_over_d2;
     const auto [force, q] = detail::force_and_concentration_lanes(
-        lanes, s.x[i], s.v[i], inv_di2, p_over_di2, s.inv_d2[i], s.x.data(), s.v.data(), s.p.data(),
-        s.inv_d2.data(), s.inv_d2.data(), idx);
+        lanes, s.x[i], s.v[i], inv_di2, p_over_di2, s.inv_d[i], s.x.data(), s.v.data(), s.f.data(),
+        s.inv_d.data(), idx);
     expect_force_part_equals_force_lanes(lanes, s, i, idx, force);
     alignas(64) double got[6][8];
     _mm512_store_pd(got[0], q.to_i.x), _mm512_store_pd(got[1], q.to_i.y);
@@ -127,7 +127,7 @@ void expect_concentration_lanes_equal_pair_terms(const Box& box) {
     for (std::size_t k = 0; k < 8; ++k) {
       const std::uint32_t j = idx[k];
       const ConcentrationPair want =
-          concentration_pair_term(c, s.x[i] - s.x[j], s.inv_d2[j], s.inv_d2[i]);
+          concentration_pair_term(c, s.x[i] - s.x[j], s.inv_d[j], s.inv_d[i]);
       const double w[6] = {want.to_i.x, want.to_i.y, want.to_i.z,
                            want.to_j.x, want.to_j.y, want.to_j.z};
       for (int e = 0; e < 6; ++e)
@@ -143,10 +143,9 @@ void expect_rate_lanes_equal_pair_terms(const Box& box) {
   std::size_t nonzero = 0;
   for_each_block(box, [&](const FluidPairConstants& c, const detail::PairLaneConstants& lanes,
                           const Particles& s, std::uint32_t i, const std::uint32_t* idx) {
-    const double inv_di2 = s.inv_d2[i], p_over_di2 = s.p[i] * inv_di2;
-    const auto [force, rate] =
-        detail::force_and_rate_lanes(lanes, s.x[i], s.v[i], inv_di2, p_over_di2, s.x.data(),
-                                     s.v.data(), s.p.data(), s.inv_d2.data(), idx);
+    const double inv_di2 = s.f[i].inv_d2, p_over_di2 = s.f[i].p_over_d2;
+    const auto [force, rate] = detail::force_and_rate_lanes(
+        lanes, s.x[i], s.v[i], inv_di2, p_over_di2, s.x.data(), s.v.data(), s.f.data(), idx);
     expect_force_part_equals_force_lanes(lanes, s, i, idx, force);
     alignas(64) double got[8];
     _mm512_store_pd(got, rate);
