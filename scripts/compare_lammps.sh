@@ -3,7 +3,8 @@
 # both throughputs and their ratio. Not part of CI: it fetches Debian's LAMMPS source package
 # (the only download, into the work folder) and builds it once (~10 min on 2 cores).
 #
-#   scripts/compare_lammps.sh [--particles N] [--threads T] [--steps S] [--workdir DIR]
+#   scripts/compare_lammps.sh [--particles N] [--threads T] [--steps S] [--rounds R]
+#                             [--workdir DIR]
 #
 # The workload is that of `magsph bench`: a periodic cube of N fluid particles on a simple
 # cubic lattice, dx = 0.3, cut-off 0.9, rho0 = 1, c = 1, eta = 0.5, velocities N(0, 0.01), the
@@ -15,10 +16,13 @@
 #               "continuity");
 #   summed      density summed every step, two pair passes: LAMMPS's hybrid/overlay
 #               sph/rhosum 1 + sph/taitwater/morris, `magsph bench` (the paper's model).
+# Each of the R rounds (default 1) times magsph and LAMMPS on one variant back to back, then on
+# the other, so that the two runs of a ratio are as close in time as they can be (the shared
+# machine changes speed from one minute to the next); with R > 1 the median ratio follows.
 # docs/PERFORMANCE.md says where the workloads differ (kernel, EOS, list halves).
 set -euo pipefail
 
-particles=100000 threads=2 steps=50
+particles=100000 threads=2 steps=50 rounds=1
 root="$(cd "$(dirname "$0")/.." && pwd)"
 workdir="$root/build/lammps-compare"
 while [ $# -gt 0 ]; do
@@ -26,11 +30,14 @@ while [ $# -gt 0 ]; do
     --particles) particles="$2"; shift 2 ;;
     --threads) threads="$2"; shift 2 ;;
     --steps) steps="$2"; shift 2 ;;
+    --rounds) rounds="$2"; shift 2 ;;
     --workdir) workdir="$2"; shift 2 ;;
-    -h|--help) sed -n '2,16p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,20p' "$0"; exit 0 ;;
     *) echo "compare_lammps: unknown argument $1 (see --help)" >&2; exit 2 ;;
   esac
 done
+
+case "$rounds" in ''|*[!0-9]*|0) echo "compare_lammps: --rounds takes a positive integer" >&2; exit 2 ;; esac
 
 "$root/scripts/install-deps.sh" --compare
 mkdir -p "$workdir"
@@ -66,17 +73,17 @@ EOF
   cmake --build "$workdir/lammps-build"
 fi
 
-# magsph first: its JSON gives the lattice side and the time step for LAMMPS.
 export OMP_PROC_BIND="${OMP_PROC_BIND:-true}"
 json="$workdir/magsph_bench.json"
-"$magsph" bench --particles "$particles" --threads "$threads" --steps "$steps" --json "$json"
-read -r side dt skin ours < <(/usr/bin/python3 -c \
-  'import json,sys; j=json.load(open(sys.argv[1])); print(j["side"], j["dt"], j["skin"], j["particle_steps_per_second"])' \
-  "$json")
-"$magsph" bench --particles "$particles" --threads "$threads" --steps "$steps" --continuity \
-  --json "$json"
-ours_continuity="$(/usr/bin/python3 -c \
-  'import json,sys; print(json.load(open(sys.argv[1]))["particle_steps_per_second"])' "$json")"
+run_magsph() { # [--continuity] -> particle-steps/s; sets side, dt, skin from the JSON
+  "$magsph" bench --particles "$particles" --threads "$threads" --steps "$steps" "$@" \
+    --json "$json" >&2
+  read -r side dt skin rate < <(/usr/bin/python3 -c \
+    'import json,sys; j=json.load(open(sys.argv[1])); print(j["side"], j["dt"], j["skin"], j["particle_steps_per_second"])' \
+    "$json")
+}
+# A first magsph run gives the lattice side, time step and skin for the LAMMPS deck.
+run_magsph >/dev/null
 
 deck="$workdir/in.sph_bench"
 cat >"$deck" <<'EOF'
@@ -123,23 +130,33 @@ run_lammps() { # variant -> particle-steps/s
   # The last "Loop time of T on P procs for S steps with N atoms" is the timed run.
   grep "Loop time of" "$log" | tail -n1 | awk '{print $9 * $12 / $4}'
 }
-continuity="$(run_lammps continuity)"
-summed="$(run_lammps summed)"
+results=()
+for ((r = 1; r <= rounds; ++r)); do
+  run_magsph; ours="$rate"
+  summed="$(run_lammps summed)"
+  run_magsph --continuity; ours_continuity="$rate"
+  continuity="$(run_lammps continuity)"
+  results+=("$ours" "$summed" "$ours_continuity" "$continuity")
+done
 
-/usr/bin/python3 - "$particles" "$threads" "$steps" "$ours" "$continuity" "$summed" "$side" \
-  "$ours_continuity" <<'EOF'
-import sys
-n, t, s = sys.argv[1:4]
-ours, cont, summed = map(float, sys.argv[4:7])
-side = int(sys.argv[7])
-ours_cont = float(sys.argv[8])
+/usr/bin/python3 - "$threads" "$steps" "$side" "${results[@]}" <<'EOF'
+import statistics, sys
+t, s, side = sys.argv[1], sys.argv[2], int(sys.argv[3])
+v = list(map(float, sys.argv[4:]))
+rounds = [v[k:k + 4] for k in range(0, len(v), 4)]
 print(f"\nSame workload: {side**3} particles ({side}^3), {t} threads/ranks, {s} steps")
-print("  summed density, two pair passes a step:")
-print(f"    magsph bench                                 {ours:10.4g} particle-steps/s")
-print(f"    LAMMPS sph/rhosum + sph/taitwater/morris     {summed:10.4g} particle-steps/s"
-      f"   magsph / LAMMPS = {ours / summed:.2f}")
-print("  density by continuity, one pair pass a step:")
-print(f"    magsph bench --continuity                    {ours_cont:10.4g} particle-steps/s")
-print(f"    LAMMPS sph/taitwater/morris                  {cont:10.4g} particle-steps/s"
-      f"   magsph / LAMMPS = {ours_cont / cont:.2f}")
+for k, (ours, summed, ours_cont, cont) in enumerate(rounds, 1):
+    if len(rounds) > 1:
+        print(f" round {k}:")
+    print("  summed density, two pair passes a step:")
+    print(f"    magsph bench                                 {ours:10.4g} particle-steps/s")
+    print(f"    LAMMPS sph/rhosum + sph/taitwater/morris     {summed:10.4g} particle-steps/s"
+          f"   magsph / LAMMPS = {ours / summed:.2f}")
+    print("  density by continuity, one pair pass a step:")
+    print(f"    magsph bench --continuity                    {ours_cont:10.4g} particle-steps/s")
+    print(f"    LAMMPS sph/taitwater/morris                  {cont:10.4g} particle-steps/s"
+          f"   magsph / LAMMPS = {ours_cont / cont:.2f}")
+if len(rounds) > 1:
+    med = lambda i, j: statistics.median(r[i] / r[j] for r in rounds)
+    print(f" median over {len(rounds)} rounds: summed {med(0, 1):.2f}, continuity {med(2, 3):.2f}")
 EOF
