@@ -103,6 +103,43 @@ struct GradientRow {
   Vec3* out = nullptr;
 };
 
+/// One chunk of a fluid row's pair terms, the force's (and the gradient's or the rate's when
+/// asked for), as the row kernels compute them, and their sum and scatter.
+template <bool Gradient, bool Rate> struct RowTerms {
+  static constexpr std::size_t kGradient = Gradient ? kChunk : 1; // unused without Gradient
+  static constexpr std::size_t kRate = Rate ? kChunk : 1;         // unused without Rate
+  alignas(64) double gx[kChunk], gy[kChunk], gz[kChunk];
+  // The concentration gradient's pair terms, to i and to j.
+  alignas(64) double ix[kGradient], iy[kGradient], iz[kGradient];
+  alignas(64) double jx[kGradient], jy[kGradient], jz[kGradient];
+  alignas(64) double rt[kRate]; // the continuity pair terms
+
+  /// Adds terms 0..len-1 to the row's sums and each one's opposite to out[idx[k]] (and to
+  /// grad.out, or the term itself to rate_out), in row order.
+  void sum_and_scatter(std::size_t len, const std::uint32_t* __restrict idx, RowSums& sums,
+                       Vec3* __restrict out, const GradientRow& grad,
+                       double* __restrict rate_out) const {
+    double fx = sums.force.x, fy = sums.force.y, fz = sums.force.z;
+    double cx = sums.gradient.x, cy = sums.gradient.y, cz = sums.gradient.z, ri = sums.rate;
+    for (std::size_t k = 0; k < len; ++k) {
+      const std::uint32_t j = idx[k];
+      fx += gx[k], fy += gy[k], fz += gz[k];
+      Vec3& o = out[j];
+      o.x -= gx[k], o.y -= gy[k], o.z -= gz[k];
+      if constexpr (Gradient) {
+        cx += ix[k], cy += iy[k], cz += iz[k];
+        Vec3& q = grad.out[j];
+        q.x -= jx[k], q.y -= jy[k], q.z -= jz[k];
+      }
+      if constexpr (Rate) {
+        ri += rt[k];
+        rate_out[j] += rt[k];
+      }
+    }
+    sums = {{fx, fy, fz}, {cx, cy, cz}, ri};
+  }
+};
+
 /// The eq. (1) acceleration of fluid particle i from the fluid particles of its row; each
 /// pair's opposite is subtracted from out[j]. Isotropic: the viscous term weighted by
 /// 1 + w K4(e_ij). Gradient: also sum_j W'(r_ij) e_ij / d_j over the row, each pair's
@@ -122,20 +159,14 @@ RowSums fluid_row(const FluidPairConstants c, std::size_t i, std::span<const std
   const double pi = f[i].p_over_d2;
   const std::uint32_t* idx = row.data();
   const std::size_t m = row.size();
-  double fx = 0.0, fy = 0.0, fz = 0.0, cx = 0.0, cy = 0.0, cz = 0.0, ri = 0.0;
-  constexpr std::size_t kGradient = Gradient ? kChunk : 1; // the gradient's block buffers
-  constexpr std::size_t kRate = Rate ? kChunk : 1;         // the rate's block buffer
+  RowSums sums;
   for (std::size_t k0 = 0; k0 < m; k0 += kChunk) {
     const std::size_t len = std::min(kChunk, m - k0);
     const std::uint32_t* block = idx + k0;
-    alignas(64) double gx[kChunk], gy[kChunk], gz[kChunk];
-    // The concentration gradient's pair terms, to i and to j (unused without Gradient).
-    alignas(64) double ix[kGradient], iy[kGradient], iz[kGradient], jx[kGradient], jy[kGradient],
-        jz[kGradient];
-    alignas(64) double rt[kRate]; // the continuity pair terms (unused without Rate)
+    RowTerms<Gradient, Rate> t;
     // The neighbours' data in unit-stride blocks (neighbour_gather.hpp).
     alignas(64) double dx[kChunk], dy[kChunk], dz[kChunk], ux[kChunk], uy[kChunk], uz[kChunk],
-        sum_inv[kChunk], sum_p[kChunk], inv_dj[kGradient];
+        sum_inv[kChunk], sum_p[kChunk], inv_dj[RowTerms<Gradient, Rate>::kGradient];
     gather_differences(xi, block, len, x, dx, dy, dz);
     gather_differences(vi, block, len, v, ux, uy, uz);
     gather_pair_sums(inv_di2, pi, block, len, f, sum_inv, sum_p);
@@ -146,32 +177,19 @@ RowSums fluid_row(const FluidPairConstants c, std::size_t i, std::span<const std
       // (The separation is built in each call: a named Vec3 here stops GCC vectorising.)
       const Vec3 g = fluid_pair_term<Isotropic>(c, {dx[k], dy[k], dz[k]}, {ux[k], uy[k], uz[k]},
                                                 sum_inv[k], sum_p[k]);
-      gx[k] = g.x, gy[k] = g.y, gz[k] = g.z;
+      t.gx[k] = g.x, t.gy[k] = g.y, t.gz[k] = g.z;
       if constexpr (Gradient) {
         const ConcentrationPair q =
             concentration_pair_term(c, {dx[k], dy[k], dz[k]}, inv_dj[k], grad.inv_di);
-        ix[k] = q.to_i.x, iy[k] = q.to_i.y, iz[k] = q.to_i.z;
-        jx[k] = q.to_j.x, jy[k] = q.to_j.y, jz[k] = q.to_j.z;
+        t.ix[k] = q.to_i.x, t.iy[k] = q.to_i.y, t.iz[k] = q.to_i.z;
+        t.jx[k] = q.to_j.x, t.jy[k] = q.to_j.y, t.jz[k] = q.to_j.z;
       }
       if constexpr (Rate)
-        rt[k] = continuity_pair_term(c, {dx[k], dy[k], dz[k]}, {ux[k], uy[k], uz[k]});
+        t.rt[k] = continuity_pair_term(c, {dx[k], dy[k], dz[k]}, {ux[k], uy[k], uz[k]});
     }
-    for (std::size_t k = 0; k < len; ++k) {
-      fx += gx[k], fy += gy[k], fz += gz[k];
-      Vec3& o = out[block[k]];
-      o.x -= gx[k], o.y -= gy[k], o.z -= gz[k];
-      if constexpr (Gradient) {
-        cx += ix[k], cy += iy[k], cz += iz[k];
-        Vec3& q = grad.out[block[k]];
-        q.x -= jx[k], q.y -= jy[k], q.z -= jz[k];
-      }
-      if constexpr (Rate) {
-        ri += rt[k];
-        rate_out[block[k]] += rt[k];
-      }
-    }
+    t.sum_and_scatter(len, block, sums, out, grad, rate_out);
   }
-  return {{fx, fy, fz}, {cx, cy, cz}, ri};
+  return sums;
 }
 
 #if MAGSPH_LANE_GATHER
@@ -193,15 +211,10 @@ RowSums fluid_row_lanes(const FluidPairConstants c, std::size_t i,
   const std::uint32_t* idx = row.data();
   const std::size_t m = row.size();
   const PairLaneConstants lanes(c);
-  double fx = 0.0, fy = 0.0, fz = 0.0, cx = 0.0, cy = 0.0, cz = 0.0, ri = 0.0;
-  constexpr std::size_t kGradient = Gradient ? kChunk : 1; // the gradient's block buffers
-  constexpr std::size_t kRate = Rate ? kChunk : 1;         // the rate's block buffer
+  RowSums sums;
   for (std::size_t k0 = 0; k0 < m; k0 += kChunk) {
     const std::size_t len = std::min(kChunk, m - k0);
-    alignas(64) double gx[kChunk], gy[kChunk], gz[kChunk];
-    alignas(64) double ix[kGradient], iy[kGradient], iz[kGradient], jx[kGradient], jy[kGradient],
-        jz[kGradient];
-    alignas(64) double rt[kRate];
+    RowTerms<Gradient, Rate> t;
     for (std::size_t b = 0; b < len; b += kGatherLanes) {
       const std::uint32_t* block = idx + k0 + b;
       alignas(32) std::uint32_t padded[kGatherLanes];
@@ -215,36 +228,23 @@ RowSums fluid_row_lanes(const FluidPairConstants c, std::size_t i,
         const auto [force, q] = force_and_concentration_lanes<Wrap>(
             lanes, xi, vi, inv_di2, pi, grad.inv_di, x, v, f, grad.inv_d, block);
         g = force;
-        _mm512_store_pd(ix + b, q.to_i.x), _mm512_store_pd(iy + b, q.to_i.y);
-        _mm512_store_pd(iz + b, q.to_i.z), _mm512_store_pd(jx + b, q.to_j.x);
-        _mm512_store_pd(jy + b, q.to_j.y), _mm512_store_pd(jz + b, q.to_j.z);
+        _mm512_store_pd(t.ix + b, q.to_i.x), _mm512_store_pd(t.iy + b, q.to_i.y);
+        _mm512_store_pd(t.iz + b, q.to_i.z), _mm512_store_pd(t.jx + b, q.to_j.x);
+        _mm512_store_pd(t.jy + b, q.to_j.y), _mm512_store_pd(t.jz + b, q.to_j.z);
       } else if constexpr (Rate) {
         const auto [force, rate] =
             force_and_rate_lanes<Wrap>(lanes, xi, vi, inv_di2, pi, x, v, f, block);
         g = force;
-        _mm512_store_pd(rt + b, rate);
+        _mm512_store_pd(t.rt + b, rate);
       } else {
         g = force_lanes<Wrap>(lanes, xi, vi, inv_di2, pi, x, v, f, block);
       }
-      _mm512_store_pd(gx + b, g.x), _mm512_store_pd(gy + b, g.y), _mm512_store_pd(gz + b, g.z);
+      _mm512_store_pd(t.gx + b, g.x), _mm512_store_pd(t.gy + b, g.y);
+      _mm512_store_pd(t.gz + b, g.z);
     }
-    for (std::size_t k = 0; k < len; ++k) {
-      const std::uint32_t j = idx[k0 + k];
-      fx += gx[k], fy += gy[k], fz += gz[k];
-      Vec3& o = out[j];
-      o.x -= gx[k], o.y -= gy[k], o.z -= gz[k];
-      if constexpr (Gradient) {
-        cx += ix[k], cy += iy[k], cz += iz[k];
-        Vec3& q = grad.out[j];
-        q.x -= jx[k], q.y -= jy[k], q.z -= jz[k];
-      }
-      if constexpr (Rate) {
-        ri += rt[k];
-        rate_out[j] += rt[k];
-      }
-    }
+    t.sum_and_scatter(len, idx + k0, sums, out, grad, rate_out);
   }
-  return {{fx, fy, fz}, {cx, cy, cz}, ri};
+  return sums;
 }
 #endif
 
