@@ -147,8 +147,8 @@ template <bool Gradient, bool Rate> struct RowTerms {
 /// also the continuity equation's sum_j (r_ij . v_ij) W'(r_ij) / r_ij, each pair's term added
 /// to rate_out[j] too. The portable loop, for builds without AVX-512 and for the isotropic
 /// term (fluid_row_lanes below takes the others); it always takes the minimum image, which
-/// without Wrap gives the same bits (far_from_periodic_faces).
-template <bool Isotropic, bool Gradient, bool Rate, bool Wrap>
+/// gives the plain difference's bits in the rows that may skip it (far_from_periodic_faces).
+template <bool Isotropic, bool Gradient, bool Rate>
 RowSums fluid_row(const FluidPairConstants c, std::size_t i, std::span<const std::uint32_t> row,
                   const Vec3* __restrict x, const Vec3* __restrict v,
                   const PairFactors* __restrict f, Vec3* __restrict out, const GradientRow grad,
@@ -193,7 +193,7 @@ RowSums fluid_row(const FluidPairConstants c, std::size_t i, std::span<const std
 }
 
 #if MAGSPH_LANE_GATHER
-/// fluid_row<false, Gradient, Rate, Wrap> with every pair in AVX-512 registers: a block of
+/// fluid_row<false, Gradient, Rate> with every pair in AVX-512 registers: a block of
 /// fewer than eight pairs at the end of the row runs on a copy of its indices padded with its
 /// last one, and its extra lanes are dropped. The lanes' results are the portable loop's to the
 /// bit (PairLanes.*) and are summed and scattered in row order, so the row's sums are the
@@ -407,20 +407,18 @@ void SphFluid::compute_forces(const VerletList& list, std::span<const BodyGeomet
   const FluidPairConstants c{box_, kernel_, visc, inv_m, 1e-30 * rc2, isotropy};
   // The row kernel for the pass's options, with and without the minimum image: the
   // isotropic term takes the portable loop, the others the AVX-512 lanes where built.
-  using RowKernel = decltype(&fluid_row<false, false, false, true>);
+  using RowKernel = decltype(&fluid_row<false, false, false>);
   const auto pick = [&]<bool Wrap>() -> RowKernel {
     if (isotropy != 0.0)
-      return grad_c ? &fluid_row<true, true, false, Wrap>
-                    : (rate ? &fluid_row<true, false, true, Wrap>
-                            : &fluid_row<true, false, false, Wrap>);
+      return grad_c ? &fluid_row<true, true, false>
+                    : (rate ? &fluid_row<true, false, true> : &fluid_row<true, false, false>);
 #if MAGSPH_LANE_GATHER
     return grad_c ? &fluid_row_lanes<true, false, Wrap>
                   : (rate ? &fluid_row_lanes<false, true, Wrap>
                           : &fluid_row_lanes<false, false, Wrap>);
 #else
-    return grad_c ? &fluid_row<false, true, false, Wrap>
-                  : (rate ? &fluid_row<false, false, true, Wrap>
-                          : &fluid_row<false, false, false, Wrap>);
+    return grad_c ? &fluid_row<false, true, false>
+                  : (rate ? &fluid_row<false, false, true> : &fluid_row<false, false, false>);
 #endif
   };
   const auto row_kernel = pick.template operator()<true>();
