@@ -174,7 +174,7 @@ double seconds_per_step(Simulation& sim, int steps) {
 }
 
 /// The paper's cell (25a box, dx = 0.3a, walls) with and without a 7-bead chain at its centre.
-int cmd_bench_chain(int steps, int threads) {
+int cmd_bench_chain(int steps, int threads, bool isotropic, bool continuity) {
   SimulationParams p;
   p.box.kind = BoxParams::Kind::Walls;
   p.box.lx = p.box.ly = p.box.lz = 83 * 0.3; // 24.9 a, the nearest multiple of dx to 25 a
@@ -182,6 +182,9 @@ int cmd_bench_chain(int steps, int threads) {
   p.fluid.eta0 = 0.5;
   p.fluid.sound_speed = 1.0;
   p.flow.shear_rate = 1e-3;
+  p.fluid.isotropic_viscosity = isotropic;
+  if (continuity)
+    p.fluid.density = FluidParams::Density::Continuity;
   p.threads = threads;
   Simulation fluid(p);
   const double t_fluid = seconds_per_step(fluid, steps);
@@ -197,6 +200,10 @@ int cmd_bench_chain(int steps, int threads) {
   fmt::print("  particles               {}\n", chain.particles().size());
   fmt::print("  threads                 {}\n", chain.threads());
   fmt::print("  steps timed             {}\n", steps);
+  fmt::print("  density                 {}\n",
+             continuity ? "by continuity, one pair pass a step" : "summed, two pair passes a step");
+  if (isotropic)
+    fmt::print("  viscous term            isotropic (fluid.isotropic_viscosity)\n");
   fmt::print("  fluid only              {:.4f} s/step ({:.4g} particle-steps/s)\n", t_fluid,
              np / t_fluid);
   fmt::print("  with the chain          {:.4f} s/step ({:.4g} particle-steps/s)\n", t_chain,
@@ -246,8 +253,8 @@ int main(int argc, char** argv) {
   std::string bench_case = "fluid";
   bench
       ->add_option("--case", bench_case,
-                   "fluid: periodic fluid box; chain: the paper's cell with "
-                   "and without a 7-bead chain")
+                   "fluid: periodic fluid box; chain: the paper's cell with and without a 7-bead "
+                   "chain (fixed size: no --particles or --json)")
       ->check(CLI::IsMember({"fluid", "chain"}));
 
   auto* sweep = app.add_subcommand("sweep", "run a parameter sweep of many runs (docs/SWEEPS.md)");
@@ -276,10 +283,18 @@ int main(int argc, char** argv) {
       return cmd_check(config, sets);
     if (*sweep)
       return cmd_sweep(sweep_file, jobs, dry_run);
-    if (*bench)
-      return bench_case == "chain"
-                 ? cmd_bench_chain(steps, threads)
-                 : cmd_bench(particles, steps, threads, json, bench_isotropic, bench_continuity);
+    if (*bench) {
+      if (bench_case == "fluid")
+        return cmd_bench(particles, steps, threads, json, bench_isotropic, bench_continuity);
+      // The paper's cell has its own size and prints its own two figures.
+      if (bench->count("--particles") > 0 || bench->count("--json") > 0) {
+        std::cerr << "error: magsph bench --case chain times the paper's fixed cell (654455 "
+                     "particles) and writes no JSON: --particles and --json apply to --case "
+                     "fluid only\n";
+        return 2;
+      }
+      return cmd_bench_chain(steps, threads, bench_isotropic, bench_continuity);
+    }
   } catch (const ConfigError& e) {
     std::cerr << "error: " << e.what() << '\n';
     return 2;

@@ -85,6 +85,15 @@ TEST_F(CliTest, UnknownOptionIsAnArgumentError) {
   EXPECT_EQ(r.code, 2);
 }
 
+TEST_F(CliTest, BenchChainRefusesTheFluidCasesOptions) {
+  // The chain case is the paper's fixed cell: a particle count or a JSON file would be ignored.
+  for (const char* extra : {"--particles 5000", "--json x.json"}) {
+    const Result r = run_cli(std::string("bench --case chain --steps 1 ") + extra);
+    EXPECT_EQ(r.code, 2) << extra;
+    EXPECT_NE(r.output.find("apply to --case fluid only"), std::string::npos) << r.output;
+  }
+}
+
 TEST_F(CliTest, CheckPrintsTheDerivedQuantities) {
   const Result r = run_cli("check " + write("ok.toml", kSmallCase));
   EXPECT_EQ(r.code, 0) << r.output;
