@@ -1,7 +1,11 @@
 #pragma once
 // Test support: a small disordered fluid, periodic or between walls sliding at -+U with the
-// fluid started in their shear, for pass-level tests that need every kind of pair.
+// fluid started in their shear, for pass-level tests that need every kind of pair, and the
+// neighbour list those tests run the passes on.
 #include "magsph/core/params.hpp"
+#include "magsph/core/particle_store.hpp"
+#include "magsph/neighbour/verlet_list.hpp"
+#include "magsph/run/simulation.hpp"
 
 namespace magsph::testing_support {
 
@@ -20,6 +24,14 @@ inline SimulationParams disordered_box(BoxParams::Kind kind, double lx, double l
   }
   p.threads = 1;
   return p;
+}
+
+/// A list of \p sim's cut-off and a skin of 0.1 dx, built from the positions of \p s with
+/// \p threads threads.
+inline VerletList fresh_list(const Simulation& sim, const ParticleStore& s, int threads) {
+  VerletList list(sim.box(), sim.derived().r_cut, 0.1 * sim.params().fluid.dx);
+  list.build(s.x, threads, s.kind);
+  return list;
 }
 
 } // namespace magsph::testing_support

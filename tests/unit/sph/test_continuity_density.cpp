@@ -37,11 +37,7 @@ ParticleStore stirred(const Simulation& sim) {
   return s;
 }
 
-VerletList fresh_list(const Simulation& sim, const ParticleStore& s, int threads) {
-  VerletList list(sim.box(), sim.derived().r_cut, 0.1 * sim.params().fluid.dx);
-  list.build(s.x, threads, s.kind);
-  return list;
-}
+using testing_support::fresh_list;
 
 /// The summed number densities of \p s (positions only).
 std::vector<double> summed(const Simulation& sim, ParticleStore s) {

@@ -56,8 +56,7 @@ TEST(ForceRows, EqualThePortablePairTermsSummedInRowOrder) {
   ParticleStore s = sim.particles();
   for (std::size_t i = 0; i < s.size(); ++i) // a velocity field with every pair moving
     s.v[i] = Vec3{std::sin(3.0 * s.x[i].z), std::cos(2.0 * s.x[i].x), 0.3 * s.x[i].y};
-  VerletList list(sim.box(), sim.derived().r_cut, 0.1 * sim.params().fluid.dx);
-  list.build(s.x, 1, s.kind);
+  const VerletList list = testing_support::fresh_list(sim, s, 1);
   // Rows ending in a block of every length 1..8.
   std::array<std::size_t, 8> tails{};
   for (std::size_t i = 0; i < s.size(); ++i)

@@ -13,6 +13,7 @@
 #include "magsph/run/simulation.hpp"
 #include "magsph/setup/derived.hpp"
 #include "magsph/setup/lattice_builder.hpp"
+#include "support/sheared_box.hpp"
 
 namespace magsph {
 namespace {
@@ -35,8 +36,7 @@ struct ForcePass {
 };
 ForcePass force_pass(const Simulation& sim, int threads, bool with_gradient) {
   ParticleStore s = sim.particles();
-  VerletList list(sim.box(), sim.derived().r_cut, 0.1 * sim.params().fluid.dx);
-  list.build(s.x, threads, s.kind);
+  const VerletList list = testing_support::fresh_list(sim, s, threads);
   ThreadScratch scratch, gradient_scratch;
   scratch.resize(threads, s.size());
   gradient_scratch.resize(threads, s.size());
