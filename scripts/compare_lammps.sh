@@ -75,16 +75,13 @@ fi
 
 export OMP_PROC_BIND="${OMP_PROC_BIND:-true}"
 json="$workdir/magsph_bench.json"
-run_magsph() { # [--continuity] -> particle-steps/s; sets side, dt, skin from the JSON
+run_magsph() { # [--continuity]; sets side, dt, skin and rate (particle-steps/s) from its JSON
   "$magsph" bench --particles "$particles" --threads "$threads" --steps "$steps" "$@" \
     --json "$json" >&2
   read -r side dt skin rate < <(/usr/bin/python3 -c \
     'import json,sys; j=json.load(open(sys.argv[1])); print(j["side"], j["dt"], j["skin"], j["particle_steps_per_second"])' \
     "$json")
 }
-# A first magsph run gives the lattice side, time step and skin for the LAMMPS deck.
-run_magsph >/dev/null
-
 deck="$workdir/in.sph_bench"
 cat >"$deck" <<'EOF'
 # The magsph bench workload: periodic cube on a simple cubic lattice of spacing 0.3.
@@ -132,6 +129,7 @@ run_lammps() { # variant -> particle-steps/s
 }
 results=()
 for ((r = 1; r <= rounds; ++r)); do
+  # magsph first: its JSON gives LAMMPS's lattice side, time step and skin.
   run_magsph; ours="$rate"
   summed="$(run_lammps summed)"
   run_magsph --continuity; ours_continuity="$rate"
