@@ -288,9 +288,8 @@ int main(int argc, char** argv) {
         return cmd_bench(particles, steps, threads, json, bench_isotropic, bench_continuity);
       // The paper's cell has its own size and prints its own two figures.
       if (bench->count("--particles") > 0 || bench->count("--json") > 0) {
-        std::cerr << "error: magsph bench --case chain times the paper's fixed cell (654455 "
-                     "particles) and writes no JSON: --particles and --json apply to --case "
-                     "fluid only\n";
+        std::cerr << "error: magsph bench --case chain times the paper's fixed cell and writes "
+                     "no JSON: --particles and --json apply to --case fluid only\n";
         return 2;
       }
       return cmd_bench_chain(steps, threads, bench_isotropic, bench_continuity);
