@@ -4,13 +4,27 @@
 /// j, so threads other than the first accumulate into private arrays that are summed into the
 /// result afterwards: no atomics, no false sharing, and a fixed summation order for a fixed
 /// thread count (runs are reproducible bit for bit at the same thread count).
+/// Thread t takes the contiguous rows thread_rows(n, t, team) of a pass; with a half list
+/// (j > i) it writes no index below its first row, so a private array is nonzero, and is
+/// reduced, only from there.
 
 #include <cstddef>
+#include <utility>
 #include <vector>
 
 #include "magsph/core/vec3.hpp"
 
 namespace magsph {
+
+/// The rows [first, last) of \p n that thread \p t of a team of \p team takes in a pair pass:
+/// contiguous, ascending in t, sizes differing by at most one (the earlier threads taking the
+/// extra rows).
+inline std::pair<std::size_t, std::size_t> thread_rows(std::size_t n, int t, int team) noexcept {
+  const auto parts = static_cast<std::size_t>(team), k = static_cast<std::size_t>(t);
+  const std::size_t size = n / parts, extra = n % parts;
+  const std::size_t first = k * size + (k < extra ? k : extra);
+  return {first, first + size + (k < extra ? 1 : 0)};
+}
 
 class ThreadScratch {
 public:

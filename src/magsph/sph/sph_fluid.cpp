@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 #include <vector>
 
 #include "magsph/core/error.hpp"
@@ -17,14 +18,19 @@ namespace {
 
 constexpr double kDimensions = 3.0;
 
-/// Sums the helper threads' private arrays into the result (inside a parallel region).
+/// Sums the helper threads' private arrays into the result and zeroes them, inside a parallel
+/// region after the rows of a half-list pass (thread_rows): helper t's from its first row on,
+/// below which its pairs (j > i) wrote nothing. Each entry takes the helpers in order.
 template <class T> void reduce_into(std::vector<std::vector<T>>& parts, T* result, std::size_t n) {
+  const int team = omp_get_num_threads();
+  for (int t = 1; t < team && t <= static_cast<int>(parts.size()); ++t) {
+    T* part = parts[static_cast<std::size_t>(t - 1)].data();
 #pragma omp for schedule(static)
-  for (std::size_t i = 0; i < n; ++i)
-    for (auto& part : parts) {
+    for (std::size_t i = thread_rows(n, t, team).first; i < n; ++i) {
       result[i] += part[i];
       part[i] = T{};
     }
+  }
 }
 
 /// Pairs per vector block of a row: rows are ~60 entries at the default resolution.
@@ -199,10 +205,10 @@ RowSums fluid_row(const FluidPairConstants c, std::size_t i, std::span<const std
 /// bit (PairLanes.*) and are summed and scattered in row order, so the row's sums are the
 /// portable ones too.
 template <bool Gradient, bool Rate, bool Wrap>
-RowSums fluid_row_lanes(const FluidPairConstants c, std::size_t i,
-                        std::span<const std::uint32_t> row, const Vec3* __restrict x,
-                        const Vec3* __restrict v, const PairFactors* __restrict f,
-                        Vec3* __restrict out, const GradientRow grad, double* __restrict rate_out) {
+[[gnu::always_inline]] inline RowSums
+fluid_row_lanes(const FluidPairConstants c, std::size_t i, std::span<const std::uint32_t> row,
+                const Vec3* __restrict x, const Vec3* __restrict v, const PairFactors* __restrict f,
+                Vec3* __restrict out, const GradientRow grad, double* __restrict rate_out) {
   static_assert(!(Gradient && Rate), "shifting and continuity exclude each other");
   using namespace detail;
   const Vec3 xi = x[i], vi = v[i];
@@ -248,6 +254,31 @@ RowSums fluid_row_lanes(const FluidPairConstants c, std::size_t i,
 }
 #endif
 
+/// A force pass's fluid-row kernel as a type, \p Plain for the rows that may skip the minimum
+/// image (far_from_periodic_faces) and \p Wrapped for the others: the pass is instantiated
+/// for it, and both are called directly.
+template <auto Plain, auto Wrapped> struct RowKernels {
+  static RowSums row(bool plain, const FluidPairConstants& c, std::size_t i,
+                     std::span<const std::uint32_t> row, const Vec3* x, const Vec3* v,
+                     const PairFactors* f, Vec3* out, const GradientRow& grad, double* rate_out) {
+    return plain ? Plain(c, i, row, x, v, f, out, grad, rate_out)
+                 : Wrapped(c, i, row, x, v, f, out, grad, rate_out);
+  }
+};
+
+/// The row kernels of a pass with these options: the isotropic term takes the portable loop,
+/// the others the AVX-512 lanes where built.
+#if MAGSPH_LANE_GATHER
+template <bool Isotropic, bool Gradient, bool Rate>
+using PassKernels = std::conditional_t<
+    Isotropic, RowKernels<fluid_row<true, Gradient, Rate>, fluid_row<true, Gradient, Rate>>,
+    RowKernels<fluid_row_lanes<Gradient, Rate, false>, fluid_row_lanes<Gradient, Rate, true>>>;
+#else
+template <bool Isotropic, bool Gradient, bool Rate>
+using PassKernels =
+    RowKernels<fluid_row<Isotropic, Gradient, Rate>, fluid_row<Isotropic, Gradient, Rate>>;
+#endif
+
 } // namespace
 
 void SphFluid::compute_density(const VerletList& list, ParticleStore& s,
@@ -257,17 +288,19 @@ void SphFluid::compute_density(const VerletList& list, ParticleStore& s,
   double* d = s.d.data();
   const double w0 = kernel_.self_value();
   bool wrapped = true;
-  for (std::size_t i = 0; i < n; ++i) {
-    d[i] = w0;
-    wrapped &= wrapped_into(box_, x[i]);
-  }
 
 #pragma omp parallel num_threads(scratch.threads())
   {
-    double* out = scratch.scalar(omp_get_thread_num(), d);
-    std::vector<std::uint32_t> row(list.max_row());
-#pragma omp for schedule(static)
+#pragma omp for schedule(static) reduction(& : wrapped)
     for (std::size_t i = 0; i < n; ++i) {
+      d[i] = w0;
+      wrapped &= wrapped_into(box_, x[i]);
+    }
+    const int t = omp_get_thread_num();
+    double* out = scratch.scalar(t, d);
+    std::vector<std::uint32_t> row(list.max_row());
+    const auto [first, last] = thread_rows(n, t, omp_get_num_threads());
+    for (std::size_t i = first; i < last; ++i) {
       const Vec3 xi = x[i];
       const std::size_t m = list.decode_row(i, row.data());
       const bool plain = far_from_periodic_faces(box_, xi, list.radius(), wrapped);
@@ -275,6 +308,7 @@ void SphFluid::compute_density(const VerletList& list, ParticleStore& s,
                               : density_row<true>(box_, kernel_, xi, {row.data(), m}, x, out);
       out[i] += di;
     }
+#pragma omp barrier
     reduce_into(scratch.scalars(), d, n);
     pressures(s);
   }
@@ -296,24 +330,26 @@ void SphFluid::compute_boundary_density(const VerletList& list, ParticleStore& s
   const Kind* kind = s.kind.data();
   double* d = s.d.data();
   const double w0 = kernel_.self_value();
-  for (std::size_t i = 0; i < n; ++i)
-    if (kind[i] == Kind::Boundary)
-      d[i] = w0;
 
 #pragma omp parallel num_threads(scratch.threads())
   {
-    double* out = scratch.scalar(omp_get_thread_num(), d);
-    std::vector<std::uint32_t> row(list.max_row());
 #pragma omp for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t i = 0; i < n; ++i)
+      if (kind[i] == Kind::Boundary)
+        d[i] = w0;
+    const int t = omp_get_thread_num();
+    double* out = scratch.scalar(t, d);
+    std::vector<std::uint32_t> row(list.max_row());
+    const auto [first, last] = thread_rows(n, t, omp_get_num_threads());
+    for (std::size_t i = first; i < last; ++i) {
       // A fluid row's pairs count only for its boundary neighbours, after its fluid ones.
       const bool fluid_i = kind[i] == Kind::Fluid;
-      const std::size_t first = fluid_i ? list.fluid_count(i) : 0;
+      const std::size_t begin = fluid_i ? list.fluid_count(i) : 0;
       if (fluid_i && !list.may_list_boundary(i))
         continue;
       const std::size_t m = list.decode_row(i, row.data());
       double di = 0.0;
-      for (std::size_t k = first; k < m; ++k) {
+      for (std::size_t k = begin; k < m; ++k) {
         const std::uint32_t j = row[k];
         const double w = kernel_.value(std::sqrt(norm2(box_.min_image(x[i] - x[j]))));
         if (!fluid_i)
@@ -323,6 +359,7 @@ void SphFluid::compute_boundary_density(const VerletList& list, ParticleStore& s
       }
       out[i] += di;
     }
+#pragma omp barrier
     reduce_into(scratch.scalars(), d, n);
     pressures(s);
   }
@@ -368,11 +405,6 @@ void SphFluid::compute_forces(const VerletList& list, std::span<const BodyGeomet
   const bool between_bodies = p_background != 0.0;
   if (!list.split_by_kind())
     throw SetupError("SphFluid::compute_forces: the neighbour list was built without kinds");
-  bool wrapped = true;
-  for (std::size_t i = 0; i < n; ++i) {
-    a[i] = Vec3{};
-    wrapped &= wrapped_into(box_, x[i]);
-  }
   // The concentration gradient, when asked for, from the same pairs (boundary neighbours of a
   // fluid particle included); boundary entries stay zero.
   Vec3* grad_c = nullptr;
@@ -385,12 +417,8 @@ void SphFluid::compute_forces(const VerletList& list, std::span<const BodyGeomet
                        "for another thread count");
     grad_c = gradient->out.data();
     inverse.resize(n);
-    for (std::size_t i = 0; i < n; ++i) {
-      grad_c[i] = Vec3{};
-      inverse[i] = 1.0 / s.d[i];
-    }
   }
-  const double* inv_d = inverse.data();
+  double* inv_d = inverse.data();
   // The continuity equation's rate, when asked for, from the same pairs.
   double* rate = nullptr;
   if (!density_rate.empty()) {
@@ -400,29 +428,9 @@ void SphFluid::compute_forces(const VerletList& list, std::span<const BodyGeomet
       throw SetupError("SphFluid::compute_forces: the concentration gradient and the density "
                        "rate exclude each other");
     rate = density_rate.data();
-    for (std::size_t i = 0; i < n; ++i)
-      rate[i] = 0.0;
   }
   const double isotropy = params_.isotropy_weight;
   const FluidPairConstants c{box_, kernel_, visc, inv_m, 1e-30 * rc2, isotropy};
-  // The row kernel for the pass's options, with and without the minimum image: the
-  // isotropic term takes the portable loop, the others the AVX-512 lanes where built.
-  using RowKernel = decltype(&fluid_row<false, false, false>);
-  const auto pick = [&]<bool Wrap>() -> RowKernel {
-    if (isotropy != 0.0)
-      return grad_c ? &fluid_row<true, true, false>
-                    : (rate ? &fluid_row<true, false, true> : &fluid_row<true, false, false>);
-#if MAGSPH_LANE_GATHER
-    return grad_c ? &fluid_row_lanes<true, false, Wrap>
-                  : (rate ? &fluid_row_lanes<false, true, Wrap>
-                          : &fluid_row_lanes<false, false, Wrap>);
-#else
-    return grad_c ? &fluid_row<false, true, false>
-                  : (rate ? &fluid_row<false, false, true> : &fluid_row<false, false, false>);
-#endif
-  };
-  const auto row_kernel = pick.template operator()<true>();
-  const auto plain_row_kernel = pick.template operator()<false>();
 
   // Velocity difference v_i - v_j, with the Morris artificial velocity on the boundary side:
   // d_j is measured behind the tangent plane at the surface point nearest the fluid particle.
@@ -444,89 +452,119 @@ void SphFluid::compute_forces(const VerletList& list, std::span<const BodyGeomet
     return kind[j] == Kind::Boundary ? v[i] - morris(i, j) : morris(j, i) - v[j];
   };
 
+  // The rows, with the fluid pairs' kernel a type: its Plain and Wrapped row functions are
+  // inlined into the loop (RowKernels).
+  bool wrapped = true;
+  const auto pass = [&]<class Kernels>(Kernels) {
 #pragma omp parallel num_threads(scratch.threads())
-  {
-    const int t = omp_get_thread_num();
-    Vec3* out = scratch.vector(t, a);
-    Vec3* gout = grad_c ? gradient->scratch->vector(t, grad_c) : nullptr;
-    double* rout = rate ? scratch.scalar(t, rate) : nullptr;
-    std::vector<std::uint32_t> row(list.max_row());
-#pragma omp for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
-      const Vec3 xi = x[i];
-      const bool fluid_i = kind[i] == Kind::Fluid;
-      const double inv_di2 = factors[i].inv_d2;
-      const std::size_t m = list.decode_row(i, row.data());
-      const std::size_t m_fluid = fluid_i ? list.fluid_count(i) : 0;
-      const GradientRow grad{inv_d, grad_c ? inv_d[i] : 0.0, gout};
-      const auto kernel =
-          far_from_periodic_faces(box_, xi, list.radius(), wrapped) ? plain_row_kernel : row_kernel;
-      const RowSums sums =
-          fluid_i ? kernel(c, i, {row.data(), m_fluid}, x, v, factors, out, grad, rout) : RowSums{};
-      Vec3 fi = sums.force, gi = sums.gradient;
-      double ri = sums.rate;
-      // Pairs with a boundary particle on either side: Morris no-slip, or the background
-      // pressure between two bodies. A boundary row's boundary neighbours (after its fluid
-      // ones) count only where they belong to another body; most are of the same wall or bead,
-      // skipped before any geometry, and without the background pressure none is visited.
-      const std::size_t m_end = fluid_i || between_bodies ? m : list.fluid_count(i);
-      for (std::size_t k = m_fluid; k < m_end; ++k) {
-        const std::uint32_t j = row[k];
-        const bool fluid_j = kind[j] == Kind::Fluid;
-        if (!fluid_i && !fluid_j && surface[i] == surface[j])
-          continue;
-        const Vec3 rij = box_.separation(xi, x[j]);
-        const double r2 = norm2(rij);
-        if (r2 >= rc2 || r2 == 0.0)
-          continue;
-        if (grad_c && fluid_j) { // a boundary particle's row: grad C_j's pair, as a fluid row's
-          const ConcentrationPair q = concentration_pair_term(c, xi - x[j], inv_d[j], inv_d[i]);
-          gout[j] -= q.to_j;
+    {
+#pragma omp for schedule(static) reduction(& : wrapped)
+      for (std::size_t i = 0; i < n; ++i) {
+        a[i] = Vec3{};
+        wrapped &= wrapped_into(box_, x[i]);
+        if (grad_c) {
+          grad_c[i] = Vec3{};
+          inv_d[i] = 1.0 / s.d[i];
         }
-        if (!fluid_i && !fluid_j) {
+        if (rate)
+          rate[i] = 0.0;
+      }
+      const int t = omp_get_thread_num();
+      Vec3* out = scratch.vector(t, a);
+      Vec3* gout = grad_c ? gradient->scratch->vector(t, grad_c) : nullptr;
+      double* rout = rate ? scratch.scalar(t, rate) : nullptr;
+      std::vector<std::uint32_t> row(list.max_row());
+      const auto [first, last] = thread_rows(n, t, omp_get_num_threads());
+      for (std::size_t i = first; i < last; ++i) {
+        const Vec3 xi = x[i];
+        const bool fluid_i = kind[i] == Kind::Fluid;
+        const double inv_di2 = factors[i].inv_d2;
+        const std::size_t m = list.decode_row(i, row.data());
+        const std::size_t m_fluid = fluid_i ? list.fluid_count(i) : 0;
+        const GradientRow grad{inv_d, grad_c ? inv_d[i] : 0.0, gout};
+        const RowSums sums =
+            fluid_i ? Kernels::row(far_from_periodic_faces(box_, xi, list.radius(), wrapped), c, i,
+                                   {row.data(), m_fluid}, x, v, factors, out, grad, rout)
+                    : RowSums{};
+        Vec3 fi = sums.force, gi = sums.gradient;
+        double ri = sums.rate;
+        // Pairs with a boundary particle on either side: Morris no-slip, or the background
+        // pressure between two bodies. A boundary row's boundary neighbours (after its fluid
+        // ones) count only where they belong to another body; most are of the same wall or bead,
+        // skipped before any geometry, and without the background pressure none is visited.
+        const std::size_t m_end = fluid_i || between_bodies ? m : list.fluid_count(i);
+        for (std::size_t k = m_fluid; k < m_end; ++k) {
+          const std::uint32_t j = row[k];
+          const bool fluid_j = kind[j] == Kind::Fluid;
+          if (!fluid_i && !fluid_j && surface[i] == surface[j])
+            continue;
+          const Vec3 rij = box_.separation(xi, x[j]);
+          const double r2 = norm2(rij);
+          if (r2 >= rc2 || r2 == 0.0)
+            continue;
+          if (grad_c && fluid_j) { // a boundary particle's row: grad C_j's pair, as a fluid row's
+            const ConcentrationPair q = concentration_pair_term(c, xi - x[j], inv_d[j], inv_d[i]);
+            gout[j] -= q.to_j;
+          }
+          if (!fluid_i && !fluid_j) {
+            const double r = std::sqrt(r2);
+            const Vec3 f = rij * (-p_background * (inv_di2 + factors[j].inv_d2) *
+                                  kernel_.derivative(r) / r * inv_m);
+            fi += f;
+            out[j] -= f;
+            continue;
+          }
+          const Vec3 vij = relative_velocity(i, j);
           const double r = std::sqrt(r2);
-          const Vec3 f = rij * (-p_background * (inv_di2 + factors[j].inv_d2) *
-                                kernel_.derivative(r) / r * inv_m);
+          const double inv_r = 1.0 / r;
+          const double wp = kernel_.derivative(r);
+          if (rate) { // with each particle's own velocity: the summed density's derivative
+            const double term = dot(rij, v[i] - v[j]) * wp * inv_r;
+            if (fluid_i)
+              ri += term;
+            else
+              rout[j] += term;
+          }
+          const double inv_dj2 = factors[j].inv_d2;
+          const double weight =
+              isotropy != 0.0 ? 1.0 + isotropy * cubic_harmonic(rij.x, rij.y, rij.z, inv_r * inv_r)
+                              : 1.0;
+          const double scale =
+              (-(factors[i].p_over_d2 + factors[j].p_over_d2) +
+               visc * weight * (inv_di2 + inv_dj2) * dot(rij, vij) * inv_r * inv_r) *
+              wp * inv_r * inv_m;
+          const Vec3 f = rij * scale;
           fi += f;
           out[j] -= f;
-          continue;
+          if (grad_c && fluid_i) // j a boundary particle: grad C_i's pair only
+            gi += rij * (wp / r * inv_d[j]);
         }
-        const Vec3 vij = relative_velocity(i, j);
-        const double r = std::sqrt(r2);
-        const double inv_r = 1.0 / r;
-        const double wp = kernel_.derivative(r);
-        if (rate) { // with each particle's own velocity: the summed density's derivative
-          const double term = dot(rij, v[i] - v[j]) * wp * inv_r;
-          if (fluid_i)
-            ri += term;
-          else
-            rout[j] += term;
-        }
-        const double inv_dj2 = factors[j].inv_d2;
-        const double weight =
-            isotropy != 0.0 ? 1.0 + isotropy * cubic_harmonic(rij.x, rij.y, rij.z, inv_r * inv_r)
-                            : 1.0;
-        const double scale = (-(factors[i].p_over_d2 + factors[j].p_over_d2) +
-                              visc * weight * (inv_di2 + inv_dj2) * dot(rij, vij) * inv_r * inv_r) *
-                             wp * inv_r * inv_m;
-        const Vec3 f = rij * scale;
-        fi += f;
-        out[j] -= f;
-        if (grad_c && fluid_i) // j a boundary particle: grad C_i's pair only
-          gi += rij * (wp / r * inv_d[j]);
+        out[i] += fi;
+        if (grad_c && fluid_i)
+          gout[i] += gi;
+        if (rate)
+          rout[i] += ri;
       }
-      out[i] += fi;
-      if (grad_c && fluid_i)
-        gout[i] += gi;
+#pragma omp barrier
+      reduce_into(scratch.vectors(), a, n);
       if (rate)
-        rout[i] += ri;
+        reduce_into(scratch.scalars(), rate, n);
+      if (grad_c)
+        reduce_into(gradient->scratch->vectors(), grad_c, n);
     }
-    reduce_into(scratch.vectors(), a, n);
-    if (rate)
-      reduce_into(scratch.scalars(), rate, n);
+  };
+  const auto with_options = [&]<bool Isotropic>() {
     if (grad_c)
-      reduce_into(gradient->scratch->vectors(), grad_c, n);
-  }
+      pass(PassKernels<Isotropic, true, false>{});
+    else if (rate)
+      pass(PassKernels<Isotropic, false, true>{});
+    else
+      pass(PassKernels<Isotropic, false, false>{});
+  };
+  if (isotropy != 0.0)
+    with_options.template operator()<true>();
+  else
+    with_options.template operator()<false>();
 }
 
 } // namespace magsph

@@ -1,10 +1,14 @@
 // The force pass's fluid rows, in AVX-512 lanes where built (the last block of fewer than eight
 // pairs on padded indices) or in the portable loop, give the portable pair terms summed and
 // scattered in row order, bit for bit: a disordered periodic fluid whose rows end in blocks of
-// every length, with and without the continuity rate.
+// every length, with and without the continuity rate. And the passes on several threads, each
+// taking its own rows and a helper's private array reduced from its first row on, give the
+// one-thread results to round-off, again on a second call.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <vector>
 
@@ -85,6 +89,73 @@ TEST(ForceRows, EqualThePortablePairTermsSummedInRowOrder) {
       moving += norm2(want.a[i]) > 0.0;
     }
     EXPECT_EQ(moving, s.size());
+  }
+}
+
+/// The density, force (with the rate, and with the concentration gradient) and boundary-density
+/// passes of \p s on \p threads threads, each pass called twice.
+struct Passes {
+  std::vector<double> d, boundary_d, rate;
+  std::vector<Vec3> a_rate, a_gradient, gradient;
+};
+Passes run_passes(const Simulation& sim, const VerletList& list, ParticleStore s, int threads) {
+  ThreadScratch scratch, gradient_scratch;
+  scratch.resize(threads, s.size());
+  gradient_scratch.resize(threads, s.size());
+  Passes out{{}, {}, std::vector<double>(s.size()), {}, {}, std::vector<Vec3>(s.size())};
+  const SphFluid& fluid = sim.fluid();
+  const SphFluid::ConcentrationOutput gradient{out.gradient, &gradient_scratch};
+  for (int call = 0; call < 2; ++call) {
+    fluid.compute_density(list, s, scratch);
+    out.d = s.d;
+    fluid.compute_forces(list, sim.surfaces(), s, scratch, nullptr, out.rate);
+    out.a_rate = s.a;
+    fluid.compute_forces(list, sim.surfaces(), s, scratch, &gradient);
+    out.a_gradient = s.a;
+    for (std::size_t i = 0; i < s.size(); ++i) // the fluid's d as continuity would leave it
+      s.d[i] *= 1.01;
+    fluid.compute_boundary_density(list, s, scratch);
+    out.boundary_d = s.d;
+  }
+  return out;
+}
+
+void expect_close(const std::vector<double>& got, const std::vector<double>& want,
+                  const char* what) {
+  double scale = 0.0;
+  for (const double w : want)
+    scale = std::max(scale, std::abs(w));
+  ASSERT_GT(scale, 0.0) << what;
+  for (std::size_t i = 0; i < want.size(); ++i)
+    ASSERT_NEAR(got[i], want[i], 1e-12 * scale) << what << " " << i;
+}
+void expect_close(const std::vector<Vec3>& got, const std::vector<Vec3>& want, const char* what) {
+  for (int k = 0; k < 3; ++k) {
+    std::vector<double> g, w;
+    for (std::size_t i = 0; i < want.size(); ++i)
+      g.push_back(got[i][k]), w.push_back(want[i][k]);
+    expect_close(g, w, what);
+  }
+}
+
+TEST(ForceRows, PassesOnSeveralThreadsGiveTheOneThreadResultsCallAfterCall) {
+  // Between walls: fluid and boundary rows, every kind of pair; 3 threads cut the rows unevenly.
+  const Simulation sim(testing_support::disordered_box(BoxParams::Kind::Walls, 2.0, 2.0, 2.5));
+  ParticleStore s = sim.particles();
+  for (std::size_t i = 0; i < s.size(); ++i)
+    if (s.kind[i] == Kind::Fluid)
+      s.v[i] = Vec3{std::sin(3.0 * s.x[i].z), std::cos(2.0 * s.x[i].x), 0.3 * s.x[i].y};
+  const VerletList list = testing_support::fresh_list(sim, s, 1);
+  const Passes one = run_passes(sim, list, s, 1);
+  for (const int threads : {2, 3}) {
+    SCOPED_TRACE(threads);
+    const Passes several = run_passes(sim, list, s, threads);
+    expect_close(several.d, one.d, "d");
+    expect_close(several.boundary_d, one.boundary_d, "boundary d");
+    expect_close(several.rate, one.rate, "dd/dt");
+    expect_close(several.a_rate, one.a_rate, "a (with dd/dt)");
+    expect_close(several.a_gradient, one.a_gradient, "a (with grad C)");
+    expect_close(several.gradient, one.gradient, "grad C");
   }
 }
 
