@@ -76,24 +76,34 @@ TEST(PlainRows, GiveThePassesOfTheMinimumImageToTheBit) {
 
 TEST(PlainRows, AreNotTakenWhenAPositionIsNotWrapped) {
   // One particle moved by a box length: the same point, but outside [0, L). With every row on
-  // the minimum image the pass sees the same pairs, up to the rounding of x + L - L.
+  // the minimum image the pass sees the same pairs, up to the rounding of x + L - L. On two
+  // threads the moved particle lies in the first thread's rows or in the second's: each
+  // thread's check must reach every row.
   const Simulation sim(disordered(BoxParams::Kind::Periodic));
-  ParticleStore moved = sim.particles();
-  // The particle nearest the centre, among the rows that would skip the minimum image.
-  std::size_t m = 0;
-  const Vec3 centre = sim.box().length() * 0.5;
-  for (std::size_t i = 0; i < moved.size(); ++i)
-    if (norm2(moved.x[i] - centre) < norm2(moved.x[m] - centre))
-      m = i;
-  moved.x[m].x += sim.box().length().x;
+  const std::size_t n = sim.particles().size();
   const double skin = 0.1 * sim.params().fluid.dx;
-  const Passes wrapped = passes(sim, sim.particles(), skin, 1);
-  const Passes unwrapped = passes(sim, moved, skin, 1, sim.particles().x);
-  for (std::size_t i = 0; i < moved.size(); ++i) {
-    ASSERT_NEAR(wrapped.d[i], unwrapped.d[i], 1e-12 * wrapped.d[i]) << i;
-    for (int k = 0; k < 3; ++k)
-      ASSERT_NEAR(wrapped.a[i][k], unwrapped.a[i][k], 1e-9) << i;
-  }
+  const Vec3 centre = sim.box().length() * 0.5;
+  for (const int threads : {1, 2})
+    for (const std::size_t half : {0, 1}) {
+      SCOPED_TRACE(testing::Message() << threads << " threads, moved in half " << half);
+      ParticleStore moved = sim.particles();
+      // The particle nearest the centre in this half of the slots, among the rows that would
+      // skip the minimum image.
+      const std::size_t first = half * n / 2, last = (half + 1) * n / 2;
+      std::size_t m = first;
+      for (std::size_t i = first; i < last; ++i)
+        if (norm2(moved.x[i] - centre) < norm2(moved.x[m] - centre))
+          m = i;
+      ASSERT_LT(norm(moved.x[m] - centre), 0.25 * centre.x) << "a middle row in each half";
+      moved.x[m].x += sim.box().length().x;
+      const Passes wrapped = passes(sim, sim.particles(), skin, threads);
+      const Passes unwrapped = passes(sim, moved, skin, threads, sim.particles().x);
+      for (std::size_t i = 0; i < n; ++i) {
+        ASSERT_NEAR(wrapped.d[i], unwrapped.d[i], 1e-12 * wrapped.d[i]) << i;
+        for (int k = 0; k < 3; ++k)
+          ASSERT_NEAR(wrapped.a[i][k], unwrapped.a[i][k], 1e-9) << i;
+      }
+    }
 }
 
 } // namespace
