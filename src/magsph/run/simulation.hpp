@@ -111,9 +111,9 @@ private:
   bool continuity() const noexcept;
   /// Advances the fluid's densities by the rate of the force pass just done.
   void advance_density();
-  /// Moves the particle in slot order[s] to slot s, in the store and the bodies.
   /// Builds the list and sets the pair passes' row split from it.
   void build_list_and_split();
+  /// Moves the particle in slot order[s] to slot s, in the store and the bodies.
   void apply_order(std::span<const std::uint32_t> order);
   /// The walls' shear that the neighbour list's skin is measured against (none without walls).
   ReferenceShear reference_shear() const noexcept;
