@@ -454,8 +454,8 @@ void SphFluid::compute_forces(const VerletList& list, std::span<const BodyGeomet
 
   // The rows, with the fluid pairs' kernel a type: its Plain and Wrapped row functions are
   // inlined into the loop (RowKernels).
-  bool wrapped = true;
   const auto pass = [&]<class Kernels>(Kernels) {
+    bool wrapped = true;
 #pragma omp parallel num_threads(scratch.threads())
     {
 #pragma omp for schedule(static) reduction(& : wrapped)
