@@ -1,4 +1,5 @@
-// Every field survives a snapshot and a checkpoint unchanged.
+// Every field survives a snapshot and a checkpoint unchanged, and a run resumed from a
+// checkpoint on two threads cuts the pair passes' rows where the run that wrote it did.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -6,6 +7,7 @@
 #include "magsph/diagnostics/snapshot_sampler.hpp"
 #include "magsph/io/checkpoint.hpp"
 #include "magsph/io/hdf5_file.hpp"
+#include "magsph/neighbour/verlet_list.hpp"
 #include "support/temp_dir.hpp"
 
 namespace magsph {
@@ -93,6 +95,38 @@ TEST(OutputRoundTrip, CheckpointRestoresTheDynamicStateExactly) {
   copy.advance(3);
   for (std::size_t i = 0; i < sim.particles().size(); ++i)
     ASSERT_EQ(sim.particles().v[i].x, copy.particles().v[i].x);
+}
+
+TEST(OutputRoundTrip, ACheckpointOnTwoThreadsKeepsTheRunsRowSplit) {
+  // The split is set from the list at the start (and at each reorder, here none); the list is
+  // rebuilt as the walls move, and a list built at the checkpoint splits elsewhere. The resumed
+  // run must cut its rows where the uninterrupted one does, or its threads' sums differ.
+  const testing_support::TempDir temp;
+  SimulationParams p = small_case();
+  p.flow.shear_rate = 0.5;
+  p.threads = 2;
+  p.neighbour.reorder_every = 0;
+  Simulation sim(p);
+  sim.advance(300);
+  ASSERT_GT(sim.neighbours().builds(), 2) << "the list was rebuilt since the split was set";
+  write_checkpoint(sim, temp.path().string(), "config text");
+  const DynamicState saved = read_checkpoint(temp.path().string()).state;
+  ASSERT_EQ(saved.row_split.size(), 3U);
+  EXPECT_EQ(saved.row_split, sim.dynamic_state().row_split);
+  VerletList fresh(sim.box(), sim.derived().r_cut, p.neighbour.skin_over_dx * p.fluid.dx);
+  fresh.build(sim.particles().x, 2, sim.particles().kind);
+  const std::vector<std::size_t> fresh_split = fresh.balanced_split(2);
+  EXPECT_NE(fresh_split[1], static_cast<std::size_t>(saved.row_split[1]))
+      << "the test needs a split that a list built at the checkpoint would not give";
+
+  Simulation copy(p);
+  copy.restore(saved);
+  sim.advance(10);
+  copy.advance(10);
+  for (std::size_t i = 0; i < sim.particles().size(); ++i) {
+    ASSERT_EQ(sim.particles().v[i].x, copy.particles().v[i].x) << i;
+    ASSERT_EQ(sim.particles().x[i].z, copy.particles().x[i].z) << i;
+  }
 }
 
 } // namespace

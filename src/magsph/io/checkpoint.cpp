@@ -57,6 +57,8 @@ void write_checkpoint(const Simulation& sim, const std::string& dir,
     f.write_dataset("/particles/id", std::span<const std::int64_t>(s.id));
     if (!s.d.empty()) // densities integrated by continuity
       f.write_dataset("/particles/d", std::span<const double>(s.d));
+    if (!s.row_split.empty()) // where the pair passes cut the rows among the threads
+      f.write_dataset("/run/row_split", std::span<const std::int64_t>(s.row_split));
     using B = DynamicState::Body;
     auto vec = [&](const char* name, auto get) {
       const auto data = column<Vec3>(s, get);
@@ -100,6 +102,8 @@ LoadedCheckpoint read_checkpoint_file(const std::string& path) {
     s.id = f.read_dataset<std::int64_t>("/particles/id");
   if (f.has("/particles/d")) // only runs with fluid.density = "continuity" write it
     s.d = f.read_dataset<double>("/particles/d");
+  if (f.has("/run/row_split")) // absent in checkpoints of 2026-12-15 and before
+    s.row_split = f.read_dataset<std::int64_t>("/run/row_split");
   const auto n = static_cast<std::size_t>(f.read_attribute<std::int64_t>("/", "particles"));
   if (s.x.size() != n || s.v.size() != n || s.a.size() != n ||
       (!s.id.empty() && s.id.size() != n) || (!s.d.empty() && s.d.size() != n))

@@ -1,5 +1,9 @@
 #include "magsph/neighbour/thread_scratch.hpp"
 
+#include <algorithm>
+
+#include "magsph/core/error.hpp"
+
 namespace magsph {
 
 void ThreadScratch::resize(int threads, std::size_t n) {
@@ -10,6 +14,13 @@ void ThreadScratch::resize(int threads, std::size_t n) {
     s.assign(n, 0.0);
   for (auto& v : vectors_)
     v.assign(n, Vec3{});
+}
+
+void ThreadScratch::set_split(std::vector<std::size_t> bounds) {
+  if (!bounds.empty() &&
+      (bounds.size() < 2 || bounds.front() != 0 || !std::is_sorted(bounds.begin(), bounds.end())))
+    throw SetupError("ThreadScratch::set_split: the bounds must ascend from 0");
+  split_ = std::move(bounds);
 }
 
 std::size_t ThreadScratch::bytes() const noexcept {

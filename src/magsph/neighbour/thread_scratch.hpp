@@ -4,9 +4,10 @@
 /// j, so threads other than the first accumulate into private arrays that are summed into the
 /// result afterwards: no atomics, no false sharing, and a fixed summation order for a fixed
 /// thread count (runs are reproducible bit for bit at the same thread count).
-/// Thread t takes the contiguous rows thread_rows(n, t, team) of a pass; with a half list
-/// (j > i) it writes no index below its first row, so a private array is nonzero, and is
-/// reduced, only from there.
+/// Thread t takes the contiguous rows rows(n, t, team) of a pass: the split set by set_split
+/// (Simulation sets the list's balanced split, VerletList::balanced_split), or the even
+/// thread_rows. With a half list (j > i) it writes no index below its first row, so a private
+/// array is nonzero, and is reduced, only from there.
 
 #include <cstddef>
 #include <utility>
@@ -32,6 +33,17 @@ public:
   void resize(int threads, std::size_t n);
   int threads() const noexcept { return threads_; }
 
+  /// The rows [first, last) of \p n that thread \p t of a team of \p team takes: those of
+  /// the split when it was set for this team and n rows, thread_rows otherwise.
+  std::pair<std::size_t, std::size_t> rows(std::size_t n, int t, int team) const noexcept {
+    if (split_.size() == static_cast<std::size_t>(team) + 1 && split_.back() == n)
+      return {split_[static_cast<std::size_t>(t)], split_[static_cast<std::size_t>(t) + 1]};
+    return thread_rows(n, t, team);
+  }
+  /// Sets the split: team + 1 ascending bounds from 0 to n (empty: the even split).
+  void set_split(std::vector<std::size_t> bounds);
+  const std::vector<std::size_t>& split() const noexcept { return split_; }
+
   /// Destination of thread t: the result itself for t = 0, a private array otherwise.
   double* scalar(int t, double* result) noexcept {
     return t == 0 ? result : scalars_[t - 1].data();
@@ -46,6 +58,7 @@ public:
 
 private:
   int threads_ = 1;
+  std::vector<std::size_t> split_;
   std::vector<std::vector<double>> scalars_;
   std::vector<std::vector<Vec3>> vectors_;
 };

@@ -261,6 +261,29 @@ std::vector<std::uint32_t> VerletList::row(std::size_t i) const {
   return out;
 }
 
+std::vector<std::size_t> VerletList::balanced_split(int team) const {
+  const std::size_t n = size();
+  if (n == 0)
+    return {};
+  const auto parts = static_cast<std::size_t>(team < 1 ? 1 : team);
+  const auto work = [&](std::size_t i) { return std::uint64_t{offset_[i]} + kRowCost * i; };
+  std::vector<std::size_t> bounds(parts + 1, n);
+  bounds[0] = 0;
+  for (std::size_t t = 1; t < parts; ++t) { // the first row at which thread t's share begins
+    const std::uint64_t target = work(n) * t / parts;
+    std::size_t lo = bounds[t - 1], hi = n;
+    while (lo < hi) {
+      const std::size_t mid = lo + (hi - lo) / 2;
+      if (work(mid) < target)
+        lo = mid + 1;
+      else
+        hi = mid;
+    }
+    bounds[t] = lo;
+  }
+  return bounds;
+}
+
 std::size_t VerletList::bytes() const noexcept {
   return offset_.capacity() * 4 + index_.capacity() * 2 + fluid_count_.capacity() * 2;
 }

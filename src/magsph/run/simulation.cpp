@@ -41,7 +41,7 @@ Simulation::Simulation(const SimulationParams& params, InitialState state)
     shift_.resize(store_.size());
     shift_scratch_.resize(scratch_.threads(), store_.size());
   }
-  list_.build(store_.x, scratch_.threads(), store_.kind);
+  build_list_and_split();
   compute_forces(time_);
 }
 
@@ -195,7 +195,12 @@ void Simulation::shift_fluid() {
 
 void Simulation::reorder() {
   apply_order(spatial_order(box_, store_.x, 0.5 * derived_.r_cut));
+  build_list_and_split();
+}
+
+void Simulation::build_list_and_split() {
   list_.build(store_.x, scratch_.threads(), store_.kind);
+  scratch_.set_split(list_.balanced_split(scratch_.threads()));
 }
 
 void Simulation::apply_order(std::span<const std::uint32_t> order) {
@@ -219,6 +224,7 @@ DynamicState Simulation::dynamic_state() const {
   s.id = store_.id;
   if (continuity())
     s.d = store_.d;
+  s.row_split.assign(scratch_.split().begin(), scratch_.split().end());
   for (const RigidBody& b : bodies_.bodies()) {
     const Eigen::Quaterniond& q = b.orientation;
     s.bodies.push_back({b.position,
@@ -281,6 +287,14 @@ void Simulation::restore(const DynamicState& s) {
   }
   bodies_.place(store_, surfaces_, box_);
   list_.build(store_.x, scratch_.threads(), store_.kind);
+  // The split of the run that wrote the state, when it had this many threads; else this list's.
+  const std::size_t team = static_cast<std::size_t>(scratch_.threads());
+  if (s.row_split.size() == team + 1 && s.row_split.front() == 0 &&
+      s.row_split.back() == static_cast<std::int64_t>(store_.size()) &&
+      std::is_sorted(s.row_split.begin(), s.row_split.end()))
+    scratch_.set_split(std::vector<std::size_t>(s.row_split.begin(), s.row_split.end()));
+  else
+    scratch_.set_split(list_.balanced_split(scratch_.threads()));
 }
 
 std::size_t Simulation::bytes() const noexcept {

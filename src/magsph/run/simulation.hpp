@@ -44,6 +44,11 @@ struct DynamicState {
     std::array<double, 4> orientation{1.0, 0.0, 0.0, 0.0}; ///< unit quaternion (w, x, y, z)
   };
   std::vector<Body> bodies;
+  /// The bounds of the pair passes' rows for each thread (ThreadScratch::split), set when the
+  /// list is built at the start and at each reorder: a resumed run cuts the rows where the
+  /// uninterrupted one did, and so sums the threads' parts alike. Empty: the resumed run sets
+  /// them from its own list.
+  std::vector<std::int64_t> row_split;
 };
 
 class Simulation {
@@ -106,6 +111,8 @@ private:
   bool continuity() const noexcept;
   /// Advances the fluid's densities by the rate of the force pass just done.
   void advance_density();
+  /// Builds the list and sets the pair passes' row split from it.
+  void build_list_and_split();
   /// Moves the particle in slot order[s] to slot s, in the store and the bodies.
   void apply_order(std::span<const std::uint32_t> order);
   /// The walls' shear that the neighbour list's skin is measured against (none without walls).

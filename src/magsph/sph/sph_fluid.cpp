@@ -19,14 +19,17 @@ namespace {
 constexpr double kDimensions = 3.0;
 
 /// Sums the helper threads' private arrays into the result and zeroes them, inside a parallel
-/// region after the rows of a half-list pass (thread_rows): helper t's from its first row on,
-/// below which its pairs (j > i) wrote nothing. Each entry takes the helpers in order.
-template <class T> void reduce_into(std::vector<std::vector<T>>& parts, T* result, std::size_t n) {
+/// region after the rows of a half-list pass cut by \p split (ThreadScratch::rows): helper t's
+/// from its first row on, below which its pairs (j > i) wrote nothing. Each entry takes the
+/// helpers in order.
+template <class T>
+void reduce_into(std::vector<std::vector<T>>& parts, T* result, std::size_t n,
+                 const ThreadScratch& split) {
   const int team = omp_get_num_threads();
   for (int t = 1; t < team && t <= static_cast<int>(parts.size()); ++t) {
     T* part = parts[static_cast<std::size_t>(t - 1)].data();
 #pragma omp for schedule(static)
-    for (std::size_t i = thread_rows(n, t, team).first; i < n; ++i) {
+    for (std::size_t i = split.rows(n, t, team).first; i < n; ++i) {
       result[i] += part[i];
       part[i] = T{};
     }
@@ -299,7 +302,7 @@ void SphFluid::compute_density(const VerletList& list, ParticleStore& s,
     const int t = omp_get_thread_num();
     double* out = scratch.scalar(t, d);
     std::vector<std::uint32_t> row(list.max_row());
-    const auto [first, last] = thread_rows(n, t, omp_get_num_threads());
+    const auto [first, last] = scratch.rows(n, t, omp_get_num_threads());
     for (std::size_t i = first; i < last; ++i) {
       const Vec3 xi = x[i];
       const std::size_t m = list.decode_row(i, row.data());
@@ -309,7 +312,7 @@ void SphFluid::compute_density(const VerletList& list, ParticleStore& s,
       out[i] += di;
     }
 #pragma omp barrier
-    reduce_into(scratch.scalars(), d, n);
+    reduce_into(scratch.scalars(), d, n, scratch);
     pressures(s);
   }
 }
@@ -340,7 +343,7 @@ void SphFluid::compute_boundary_density(const VerletList& list, ParticleStore& s
     const int t = omp_get_thread_num();
     double* out = scratch.scalar(t, d);
     std::vector<std::uint32_t> row(list.max_row());
-    const auto [first, last] = thread_rows(n, t, omp_get_num_threads());
+    const auto [first, last] = scratch.rows(n, t, omp_get_num_threads());
     for (std::size_t i = first; i < last; ++i) {
       // A fluid row's pairs count only for its boundary neighbours, after its fluid ones.
       const bool fluid_i = kind[i] == Kind::Fluid;
@@ -360,7 +363,7 @@ void SphFluid::compute_boundary_density(const VerletList& list, ParticleStore& s
       out[i] += di;
     }
 #pragma omp barrier
-    reduce_into(scratch.scalars(), d, n);
+    reduce_into(scratch.scalars(), d, n, scratch);
     pressures(s);
   }
 }
@@ -474,7 +477,7 @@ void SphFluid::compute_forces(const VerletList& list, std::span<const BodyGeomet
       Vec3* gout = grad_c ? gradient->scratch->vector(t, grad_c) : nullptr;
       double* rout = rate ? scratch.scalar(t, rate) : nullptr;
       std::vector<std::uint32_t> row(list.max_row());
-      const auto [first, last] = thread_rows(n, t, omp_get_num_threads());
+      const auto [first, last] = scratch.rows(n, t, omp_get_num_threads());
       for (std::size_t i = first; i < last; ++i) {
         const Vec3 xi = x[i];
         const bool fluid_i = kind[i] == Kind::Fluid;
@@ -546,11 +549,11 @@ void SphFluid::compute_forces(const VerletList& list, std::span<const BodyGeomet
           rout[i] += ri;
       }
 #pragma omp barrier
-      reduce_into(scratch.vectors(), a, n);
+      reduce_into(scratch.vectors(), a, n, scratch);
       if (rate)
-        reduce_into(scratch.scalars(), rate, n);
+        reduce_into(scratch.scalars(), rate, n, scratch);
       if (grad_c)
-        reduce_into(gradient->scratch->vectors(), grad_c, n);
+        reduce_into(gradient->scratch->vectors(), grad_c, n, scratch);
     }
   };
   const auto with_options = [&]<bool Isotropic>() {

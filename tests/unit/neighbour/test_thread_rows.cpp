@@ -1,9 +1,17 @@
-// thread_rows: the rows of a pair pass cut into contiguous ranges, one a thread.
+// thread_rows, ThreadScratch::rows and VerletList::balanced_split: the rows of a pair pass cut
+// into contiguous ranges, one a thread, evenly or by the list's work.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstddef>
+#include <cstdint>
+#include <vector>
 
+#include "magsph/core/error.hpp"
 #include "magsph/neighbour/thread_scratch.hpp"
+#include "magsph/neighbour/verlet_list.hpp"
+#include "support/sheared_box.hpp"
 
 namespace magsph {
 namespace {
@@ -27,6 +35,54 @@ TEST(ThreadRows, CoverEveryRowOnceInAscendingRangesOfNearlyEqualSize) {
   EXPECT_EQ(thread_rows(7, 0, 3), std::make_pair(std::size_t{0}, std::size_t{3}));
   EXPECT_EQ(thread_rows(7, 1, 3), std::make_pair(std::size_t{3}, std::size_t{5}));
   EXPECT_EQ(thread_rows(7, 2, 3), std::make_pair(std::size_t{5}, std::size_t{7}));
+}
+
+TEST(ThreadRows, AScratchCutsByItsSplitWhereTheSplitIsForTheTeamAndTheRows) {
+  ThreadScratch scratch;
+  scratch.resize(2, 10);
+  EXPECT_EQ(scratch.rows(10, 1, 2), thread_rows(10, 1, 2)); // no split set: even
+  scratch.set_split({0, 7, 10});
+  EXPECT_EQ(scratch.rows(10, 0, 2), std::make_pair(std::size_t{0}, std::size_t{7}));
+  EXPECT_EQ(scratch.rows(10, 1, 2), std::make_pair(std::size_t{7}, std::size_t{10}));
+  EXPECT_EQ(scratch.rows(12, 1, 2), thread_rows(12, 1, 2)); // another row count
+  EXPECT_EQ(scratch.rows(10, 1, 3), thread_rows(10, 1, 3)); // another team
+  EXPECT_THROW(scratch.set_split({0, 7, 5}), SetupError);
+  EXPECT_THROW(scratch.set_split({1, 10}), SetupError);
+  scratch.set_split({});
+  EXPECT_EQ(scratch.rows(10, 1, 2), thread_rows(10, 1, 2));
+}
+
+TEST(ThreadRows, TheBalancedSplitGivesEachThreadAnEqualShareOfTheListsWork) {
+  // Between walls: the boundary rows are short (they list no neighbours of their own wall)
+  // and the half list gives the lower rows the pairs across the middle, so rows are uneven.
+  const Simulation sim(testing_support::disordered_box(BoxParams::Kind::Walls, 2.0, 2.0, 2.5));
+  const VerletList list = testing_support::fresh_list(sim, sim.particles(), 1);
+  const std::size_t n = list.size();
+  std::vector<std::uint64_t> work(n + 1, 0); // the work before row i: entries and row costs
+  std::uint64_t longest = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint64_t row = list.row(i).size() + VerletList::kRowCost;
+    work[i + 1] = work[i] + row;
+    longest = std::max(longest, row);
+  }
+  for (const int team : {1, 2, 3}) {
+    const std::vector<std::size_t> bounds = list.balanced_split(team);
+    ASSERT_EQ(bounds.size(), static_cast<std::size_t>(team) + 1);
+    EXPECT_EQ(bounds.front(), 0U);
+    EXPECT_EQ(bounds.back(), n);
+    for (int t = 0; t < team; ++t) {
+      const std::size_t first = bounds[static_cast<std::size_t>(t)];
+      const std::size_t last = bounds[static_cast<std::size_t>(t) + 1];
+      ASSERT_LE(first, last);
+      const double share = static_cast<double>(work[last] - work[first]);
+      EXPECT_NEAR(share, static_cast<double>(work[n]) / team, static_cast<double>(longest))
+          << "team " << team << " thread " << t;
+    }
+  }
+  // The even split of the same rows is off by far more than a row.
+  const std::size_t half = thread_rows(n, 1, 2).first;
+  EXPECT_GT(std::abs(static_cast<double>(work[half]) - 0.5 * static_cast<double>(work[n])),
+            4.0 * static_cast<double>(longest));
 }
 
 } // namespace

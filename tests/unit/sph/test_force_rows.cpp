@@ -93,14 +93,18 @@ TEST(ForceRows, EqualThePortablePairTermsSummedInRowOrder) {
 }
 
 /// The density, force (with the rate, and with the concentration gradient) and boundary-density
-/// passes of \p s on \p threads threads, each pass called twice.
+/// passes of \p s on \p threads threads, each pass called twice; the rows cut evenly or by
+/// the list's balanced split.
 struct Passes {
   std::vector<double> d, boundary_d, rate;
   std::vector<Vec3> a_rate, a_gradient, gradient;
 };
-Passes run_passes(const Simulation& sim, const VerletList& list, ParticleStore s, int threads) {
+Passes run_passes(const Simulation& sim, const VerletList& list, ParticleStore s, int threads,
+                  bool balanced = false) {
   ThreadScratch scratch, gradient_scratch;
   scratch.resize(threads, s.size());
+  if (balanced)
+    scratch.set_split(list.balanced_split(threads));
   gradient_scratch.resize(threads, s.size());
   Passes out{{}, {}, std::vector<double>(s.size()), {}, {}, std::vector<Vec3>(s.size())};
   const SphFluid& fluid = sim.fluid();
@@ -147,16 +151,17 @@ TEST(ForceRows, PassesOnSeveralThreadsGiveTheOneThreadResultsCallAfterCall) {
       s.v[i] = Vec3{std::sin(3.0 * s.x[i].z), std::cos(2.0 * s.x[i].x), 0.3 * s.x[i].y};
   const VerletList list = testing_support::fresh_list(sim, s, 1);
   const Passes one = run_passes(sim, list, s, 1);
-  for (const int threads : {2, 3}) {
-    SCOPED_TRACE(threads);
-    const Passes several = run_passes(sim, list, s, threads);
-    expect_close(several.d, one.d, "d");
-    expect_close(several.boundary_d, one.boundary_d, "boundary d");
-    expect_close(several.rate, one.rate, "dd/dt");
-    expect_close(several.a_rate, one.a_rate, "a (with dd/dt)");
-    expect_close(several.a_gradient, one.a_gradient, "a (with grad C)");
-    expect_close(several.gradient, one.gradient, "grad C");
-  }
+  for (const int threads : {2, 3})
+    for (const bool balanced : {false, true}) {
+      SCOPED_TRACE(testing::Message() << threads << " threads, balanced " << balanced);
+      const Passes several = run_passes(sim, list, s, threads, balanced);
+      expect_close(several.d, one.d, "d");
+      expect_close(several.boundary_d, one.boundary_d, "boundary d");
+      expect_close(several.rate, one.rate, "dd/dt");
+      expect_close(several.a_rate, one.a_rate, "a (with dd/dt)");
+      expect_close(several.a_gradient, one.a_gradient, "a (with grad C)");
+      expect_close(several.gradient, one.gradient, "grad C");
+    }
 }
 
 } // namespace
