@@ -165,8 +165,11 @@ int cmd_bench(long particles, int steps, int threads, const std::string& json, b
   return 0;
 }
 
-/// Seconds per step of \p sim over \p steps steps, after 2 warm-up steps.
+/// Seconds per step of \p sim over \p steps steps, after a reorder and 2 warm-up steps: a run
+/// is in Morton order from its first reorder on (neighbour.reorder_every), and the steps are
+/// timed in that order rather than in the lattice's, which lists the walls after the fluid.
 double seconds_per_step(Simulation& sim, int steps) {
+  sim.reorder();
   sim.advance(2);
   const auto t0 = std::chrono::steady_clock::now();
   sim.advance(steps);

@@ -8,46 +8,30 @@
 #include "magsph/core/error.hpp"
 
 namespace magsph {
-namespace {
-
-/// Spreads the low 21 bits of v so that two zero bits follow each one.
-std::uint64_t spread3(std::uint64_t v) noexcept {
-  v &= 0x1fffff;
-  v = (v | v << 32) & 0x1f00000000ffffULL;
-  v = (v | v << 16) & 0x1f0000ff0000ffULL;
-  v = (v | v << 8) & 0x100f00f00f00f00fULL;
-  v = (v | v << 4) & 0x10c30c30c30c30c3ULL;
-  v = (v | v << 2) & 0x1249249249249249ULL;
-  return v;
-}
-
-} // namespace
-
-std::uint64_t morton_key(std::uint32_t i, std::uint32_t j, std::uint32_t k) noexcept {
-  return spread3(i) | spread3(j) << 1 | spread3(k) << 2;
-}
 
 std::vector<std::uint32_t> spatial_order(const Box& box, std::span<const Vec3> x, double cell) {
   if (!(cell > 0.0))
     throw SetupError("spatial_order: the cell width must be > 0");
   const std::size_t n = x.size();
-  Vec3 lo{};
+  // Cells from 0 to L in a periodic direction, from the lowest to the highest particle in the
+  // others.
+  Vec3 lo{}, hi = box.length();
   for (int d = 0; d < 3; ++d) {
     if (box.periodic(d) || n == 0)
       continue;
-    double mn = std::numeric_limits<double>::max();
+    double mn = std::numeric_limits<double>::max(), mx = std::numeric_limits<double>::lowest();
     for (const Vec3& p : x)
-      mn = std::min(mn, p[d]);
-    lo[d] = mn;
+      mn = std::min(mn, p[d]), mx = std::max(mx, p[d]);
+    lo[d] = mn, hi[d] = mx;
   }
-  constexpr double kMaxCoord = (1 << 21) - 1;
-  const auto coord = [&](const Vec3& p, int d) {
-    const double c = std::floor((p[d] - lo[d]) / cell);
-    return static_cast<std::uint32_t>(std::clamp(c, 0.0, kMaxCoord));
+  constexpr double kMaxCoord = (1 << 20) - 1;
+  const auto coord = [&](double v, int d) {
+    return static_cast<std::uint64_t>(std::clamp(std::floor((v - lo[d]) / cell), 0.0, kMaxCoord));
   };
+  const std::uint64_t nx = coord(hi.x, 0) + 1, ny = coord(hi.y, 1) + 1;
   std::vector<std::uint64_t> key(n);
   for (std::size_t s = 0; s < n; ++s)
-    key[s] = morton_key(coord(x[s], 0), coord(x[s], 1), coord(x[s], 2));
+    key[s] = cell_row_key(coord(x[s].x, 0), coord(x[s].y, 1), coord(x[s].z, 2), nx, ny);
   std::vector<std::uint32_t> order(n);
   std::iota(order.begin(), order.end(), 0u);
   std::stable_sort(order.begin(), order.end(),

@@ -7,8 +7,9 @@
 /// Given the particles' kinds, each row lists its fluid neighbours first and its boundary
 /// neighbours after them, each part in ascending order, so that the fluid-fluid pairs of the
 /// force pass run as one branch-free (vectorised) loop.
-/// Storage: each entry is j - i in 16 bits; a neighbour 65536 or more slots away (rare once
-/// the particles are in Morton order) takes an escape 0 and the index in two more 16-bit
+/// Storage: each entry is j - i in 16 bits; a neighbour 65536 or more slots away (none once
+/// the particles are in spatial_order in a box of up to about 11 000 lattice sites a plane,
+/// except across a periodic face in z) takes an escape 0 and the index in two more 16-bit
 /// words. About 2 bytes an entry instead of 4; decode_row() expands a row for the passes
 /// (row_decoder.hpp).
 

@@ -62,7 +62,7 @@ public:
   void step();
   /// Advances by \p n steps.
   void advance(std::int64_t n);
-  /// Sorts the particles along a Morton curve of cells r_cut/2 wide and rebuilds the list;
+  /// Sorts the particles by rows of cells r_cut/2 wide (spatial_order) and rebuilds the list;
   /// step() does this every neighbour.reorder_every steps. Results change by round-off only.
   void reorder();
 

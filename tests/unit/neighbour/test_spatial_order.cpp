@@ -1,5 +1,5 @@
-// The Morton ordering: the bit interleaving, a permutation that keeps the order inside a
-// cell, and the locality it buys a shuffled lattice.
+// The spatial ordering: cells numbered row by row, a permutation that keeps the order inside a
+// cell, the locality it buys a shuffled lattice, and list entries that fit 16 bits.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -13,15 +13,13 @@
 namespace magsph {
 namespace {
 
-TEST(SpatialOrder, MortonKeyInterleavesXThenYThenZ) {
-  EXPECT_EQ(morton_key(1, 0, 0), 1u);
-  EXPECT_EQ(morton_key(0, 1, 0), 2u);
-  EXPECT_EQ(morton_key(0, 0, 1), 4u);
-  EXPECT_EQ(morton_key(1, 1, 1), 7u);
-  EXPECT_EQ(morton_key(2, 0, 0), 8u);
-  // (3, 5, 6) = (011, 101, 110): bit b of x, y, z lands at 3b, 3b+1, 3b+2.
-  EXPECT_EQ(morton_key(3, 5, 6), 0b110'101'011u);
-  EXPECT_EQ(morton_key((1u << 21) - 1, 0, 0), 0x1249249249249249ULL);
+TEST(SpatialOrder, CellRowKeyCountsXFastestThenYThenZ) {
+  // A grid of 4 x 3 cells a plane.
+  EXPECT_EQ(cell_row_key(1, 0, 0, 4, 3), 1u);
+  EXPECT_EQ(cell_row_key(0, 1, 0, 4, 3), 4u);
+  EXPECT_EQ(cell_row_key(0, 0, 1, 4, 3), 12u);
+  EXPECT_EQ(cell_row_key(3, 2, 1, 4, 3), 23u);
+  EXPECT_EQ(cell_row_key(0, 0, 2, 4, 3), 24u); // the last of plane 1 is 23
 }
 
 /// A cubic lattice of n^3 sites, spacing dx, in a shuffled order.
@@ -47,8 +45,8 @@ TEST(SpatialOrder, IsAPermutationSortedByCellKeepingTheOrderInsideACell) {
   for (std::uint32_t s = 0; s < sorted.size(); ++s)
     ASSERT_EQ(sorted[s], s);
   const auto key = [&](std::uint32_t i) {
-    const auto c = [&](int d) { return static_cast<std::uint32_t>(x[i][d] / cell); };
-    return morton_key(c(0), c(1), c(2));
+    const auto c = [&](int d) { return static_cast<std::uint64_t>(x[i][d] / cell); };
+    return cell_row_key(c(0), c(1), c(2), 7, 7); // 3 / 0.45 = 6.7: cells 0 to 6 a side
   };
   for (std::size_t s = 1; s < order.size(); ++s) {
     ASSERT_LE(key(order[s - 1]), key(order[s]));
@@ -89,9 +87,40 @@ TEST(SpatialOrder, BringsTheNeighboursOfAShuffledLatticeCloseInMemory) {
   for (std::size_t k = 0; k < order.size(); ++k)
     ASSERT_EQ(s.id[k], static_cast<std::int64_t>(order[k]));
   const double after = fraction_near(box, s.x);
-  // Shuffled: 2 x 256 / 8000 = 6% by chance (measured 0.063); ordered: measured 0.606.
+  // Shuffled: 2 x 256 / 8000 = 6% by chance (measured 0.063). Ordered, measured 0.388: the
+  // neighbours in the same line of cells and in the next few lines of the same plane (a Morton
+  // order gave 0.606 here, but it puts some neighbours beyond 16 bits in large boxes, below).
   EXPECT_LT(before, 0.1);
-  EXPECT_GT(after, 0.5);
+  EXPECT_GT(after, 0.3);
+}
+
+/// Half-list pairs whose two particles sit 65536 or more slots apart: the entries that the
+/// list's 16-bit words cannot hold without an escape (VerletList).
+std::size_t far_pairs(const Box& box, const std::vector<Vec3>& x) {
+  VerletList list(box, 0.9, 0.045);
+  list.build(x, 1);
+  std::size_t far = 0;
+  for (std::size_t i = 0; i < list.size(); ++i)
+    for (const std::uint32_t j : list.row(i))
+      far += j - i > 65535;
+  return far;
+}
+
+TEST(SpatialOrder, LeavesNoPairOfAWalledBoxOfMoreThan65536ParticlesBeyondSixteenBits) {
+  // 42^3 = 74088 particles, periodic in x and y, bounded in z as between walls: a shuffled
+  // order puts about 1.3% of the pairs further apart than 16 bits hold (a Morton order put 6%
+  // of the paper's 6.5e5-particle cell's pairs there); rows of cells put every pair within
+  // about four planes of cells, 4 x 74088 / 28 = 10 600 slots, the pairs across the periodic
+  // faces in x and y included. (Across a periodic face in z, the slowest direction, a pair is
+  // n slots apart in this order, as in any other that runs through the box once.)
+  const Box box({12.6, 12.6, 12.6}, {true, true, false});
+  auto x = shuffled_lattice(42, 0.3, 7);
+  ASSERT_GT(far_pairs(box, x), 10000u) << "the shuffled lattice needs escapes";
+  const auto order = spatial_order(box, x, 0.45);
+  std::vector<Vec3> sorted(x.size());
+  for (std::size_t s = 0; s < order.size(); ++s)
+    sorted[s] = x[order[s]];
+  EXPECT_EQ(far_pairs(box, sorted), 0u);
 }
 
 } // namespace
