@@ -166,7 +166,7 @@ int cmd_bench(long particles, int steps, int threads, const std::string& json, b
 }
 
 /// Seconds per step of \p sim over \p steps steps, after a reorder and 2 warm-up steps: a run
-/// is in Morton order from its first reorder on (neighbour.reorder_every), and the steps are
+/// is in spatial_order from its first reorder on (neighbour.reorder_every), and the steps are
 /// timed in that order rather than in the lattice's, which lists the walls after the fluid.
 double seconds_per_step(Simulation& sim, int steps) {
   sim.reorder();
