@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <numeric>
 #include <random>
+#include <utility>
 
 #include "magsph/core/particle_store.hpp"
 #include "magsph/neighbour/spatial_order.hpp"
@@ -63,16 +64,25 @@ TEST(SpatialOrder, WallLayersBelowZeroSortFromTheLowestParticle) {
   EXPECT_EQ(order, (std::vector<std::uint32_t>{1, 2, 0}));
 }
 
+/// The half-list pairs of \p x (r_cut 0.9, skin \p skin) whose slot distance j - i satisfies
+/// \p apart, and the number of all of them.
+template <class Apart>
+std::pair<std::size_t, std::size_t> pairs_apart(const Box& box, const std::vector<Vec3>& x,
+                                                double skin, Apart apart) {
+  VerletList list(box, 0.9, skin);
+  list.build(x, 1);
+  std::size_t count = 0;
+  for (std::size_t i = 0; i < list.size(); ++i)
+    for (const std::uint32_t j : list.row(i))
+      count += apart(std::size_t{j} - i);
+  return {count, list.pair_count()};
+}
+
 /// Fraction of the half-list pairs whose two particles sit fewer than 256 slots apart (6 KB of
 /// positions): how many neighbours a pass finds near in memory.
 double fraction_near(const Box& box, const std::vector<Vec3>& x) {
-  VerletList list(box, 0.9, 0.0);
-  list.build(x, 1);
-  std::size_t near = 0;
-  for (std::size_t i = 0; i < list.size(); ++i)
-    for (const std::uint32_t j : list.row(i))
-      near += j - i < 256;
-  return static_cast<double>(near) / static_cast<double>(list.pair_count());
+  const auto [near, all] = pairs_apart(box, x, 0.0, [](std::size_t d) { return d < 256; });
+  return static_cast<double>(near) / static_cast<double>(all);
 }
 
 TEST(SpatialOrder, BringsTheNeighboursOfAShuffledLatticeCloseInMemory) {
@@ -97,13 +107,7 @@ TEST(SpatialOrder, BringsTheNeighboursOfAShuffledLatticeCloseInMemory) {
 /// Half-list pairs whose two particles sit 65536 or more slots apart: the entries that the
 /// list's 16-bit words cannot hold without an escape (VerletList).
 std::size_t far_pairs(const Box& box, const std::vector<Vec3>& x) {
-  VerletList list(box, 0.9, 0.045);
-  list.build(x, 1);
-  std::size_t far = 0;
-  for (std::size_t i = 0; i < list.size(); ++i)
-    for (const std::uint32_t j : list.row(i))
-      far += j - i > 65535;
-  return far;
+  return pairs_apart(box, x, 0.045, [](std::size_t d) { return d > 65535; }).first;
 }
 
 TEST(SpatialOrder, LeavesNoPairOfAWalledBoxOfMoreThan65536ParticlesBeyondSixteenBits) {
