@@ -9,12 +9,14 @@
 #include <ctime>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <ostream>
 
 #include "magsph/config/config_loader.hpp"
 #include "magsph/core/error.hpp"
 #include "magsph/diagnostics/snapshot_sampler.hpp"
 #include "magsph/io/checkpoint.hpp"
+#include "magsph/io/directory_lock.hpp"
 #include "magsph/run/report.hpp"
 #include "magsph/run/run_record.hpp"
 #include "magsph/version.hpp"
@@ -36,6 +38,27 @@ std::string now_iso() {
 std::string host_name() {
   char buf[256] = {};
   return gethostname(buf, sizeof buf - 1) == 0 ? buf : "unknown";
+}
+
+constexpr const char* kLockFile = ".run.lock";
+
+/// Whether \p dir holds something besides its lock file (a run that failed before it wrote
+/// anything leaves the lock behind, unlocked).
+bool holds_output(const fs::path& dir) {
+  for (const fs::directory_entry& e : fs::directory_iterator(dir))
+    if (e.path().filename() != kLockFile)
+      return true;
+  return false;
+}
+
+/// The lock a run holds on its directory from before it reads or writes anything in it to its
+/// end (directory_lock.hpp).
+std::unique_ptr<DirectoryLock> lock_run_directory(const fs::path& dir) {
+  return std::make_unique<DirectoryLock>(
+      dir, kLockFile,
+      fmt::format("run directory {} is in use by another magsph process (a run, a resume or a "
+                  "sweep's run); wait for it to end or stop it first",
+                  dir.string()));
 }
 
 void write_text(const fs::path& path, const std::string& text) {
@@ -87,17 +110,21 @@ JobResult run_job(const JobOptions& o) {
   const std::string resolved_path = (dir / "config.resolved.toml").string();
   std::optional<LoadedCheckpoint> checkpoint;
   SimulationParams params;
+  std::unique_ptr<DirectoryLock> lock; // taken as soon as the directory exists
   if (o.resume) {
     if (!fs::exists(resolved_path))
       throw IoError(fmt::format("cannot resume {}: no config.resolved.toml", dir.string()));
+    lock = lock_run_directory(dir);
     params = load_config(resolved_path, o.overrides);
     checkpoint = read_checkpoint(dir.string());
   } else {
     params = load_config(o.config, o.overrides);
-    if (fs::exists(dir) && !fs::is_empty(dir) && !o.force)
+    if (fs::exists(dir) && (!fs::is_directory(dir) || holds_output(dir)) && !o.force)
       throw IoError(fmt::format("run directory {} exists and is not empty (use --force to reuse "
                                 "it, --resume to continue)",
                                 dir.string()));
+    if (fs::is_directory(dir))
+      lock = lock_run_directory(dir);
   }
   const DerivedQuantities q = derive(params);
   const int threads = params.threads > 0 ? params.threads : omp_get_max_threads();
@@ -145,6 +172,8 @@ JobResult run_job(const JobOptions& o) {
     }
   } else {
     fs::create_directories(dir);
+    if (!lock)
+      lock = lock_run_directory(dir);
     write_text(dir / "config.resolved.toml", config_text);
   }
   write_text(dir / "run.toml", record.text());

@@ -3,7 +3,6 @@
 #include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>
-#include <sys/file.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -22,6 +21,7 @@
 
 #include "magsph/config/config_reader.hpp"
 #include "magsph/core/error.hpp"
+#include "magsph/io/directory_lock.hpp"
 #include "magsph/run/runner.hpp"
 #include "magsph/sweep/sweep_plan.hpp"
 #include "magsph/sweep/sweep_summary.hpp"
@@ -113,28 +113,6 @@ void list(const SweepPlan& plan, std::ostream& out) {
                        p.end_time ? fmt::format("  (to t = {:.6g} [T])", *p.end_time) : "");
 }
 
-/// An exclusive lock on OUTPUT/.sweep.lock for the life of the sweep, so that two sweeps do not
-/// run the same runs at once; the system drops it when the process ends, however it ends.
-class DirectoryLock {
-public:
-  explicit DirectoryLock(const fs::path& dir) {
-    const std::string path = (dir / ".sweep.lock").string();
-    fd_ = open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-    if (fd_ < 0)
-      throw IoError(fmt::format("cannot open {}: {}", path, std::strerror(errno)));
-    if (flock(fd_, LOCK_EX | LOCK_NB) != 0) {
-      close(fd_);
-      throw IoError(fmt::format("another magsph sweep is running in {}", dir.string()));
-    }
-  }
-  DirectoryLock(const DirectoryLock&) = delete;
-  DirectoryLock& operator=(const DirectoryLock&) = delete;
-  ~DirectoryLock() { close(fd_); }
-
-private:
-  int fd_ = -1;
-};
-
 struct Child {
   std::size_t run;
   pid_t pid;
@@ -156,7 +134,8 @@ SweepResult run_sweep(const SweepFile& sweep, const SweepOptions& o) {
     return result;
   }
   fs::create_directories(fs::path(sweep.output) / "logs");
-  const DirectoryLock lock(sweep.output);
+  const DirectoryLock lock(sweep.output, ".sweep.lock",
+                           fmt::format("another magsph sweep is running in {}", sweep.output));
 
   const auto t0 = Clock::now();
   std::deque<std::size_t> queue;

@@ -6,7 +6,9 @@
 #include <fstream>
 #include <string>
 
+#include "magsph/io/directory_lock.hpp"
 #include "support/run_cli.hpp"
+#include "support/temp_dir.hpp"
 
 namespace {
 
@@ -14,6 +16,7 @@ namespace fs = std::filesystem;
 
 using Result = magsph::testing_support::CliResult;
 using magsph::testing_support::kSmallCase;
+using magsph::testing_support::read_text;
 using magsph::testing_support::run_cli;
 
 class CliTest : public ::testing::Test {
@@ -119,6 +122,43 @@ TEST_F(CliTest, RunWritesSeriesAndRefusesToOverwrite) {
   EXPECT_EQ(run_cli("run " + cfg + " -o " + out + " --force").code, 0);
   // The resolved config is itself a valid config.
   EXPECT_EQ(run_cli("check " + (fs::path(out) / "config.resolved.toml").string()).code, 0);
+}
+
+TEST_F(CliTest, RunLeavesADirectoryInUseAlone) {
+  const std::string cfg = write("ok.toml", kSmallCase);
+  const std::string out = (dir_ / "run").string();
+  ASSERT_EQ(run_cli("run " + cfg + " -o " + out).code, 0);
+  const std::string series = read_text(fs::path(out) / "series.csv");
+  const std::string record = read_text(fs::path(out) / "run.toml");
+  {
+    // What a run, a resume or a sweep's run holds while it writes.
+    const magsph::DirectoryLock busy(out, ".run.lock", "held by the test");
+    for (const std::string& args :
+         {"run --resume " + out, "run --resume " + out + " --set time.end_time=0.004",
+          "run " + cfg + " -o " + out + " --force"}) {
+      const Result r = run_cli(args);
+      EXPECT_EQ(r.code, 1) << args << "\n" << r.output;
+      EXPECT_NE(r.output.find("is in use by another magsph process"), std::string::npos)
+          << args << "\n"
+          << r.output;
+    }
+    EXPECT_EQ(read_text(fs::path(out) / "series.csv"), series);
+    EXPECT_EQ(read_text(fs::path(out) / "run.toml"), record);
+  }
+  // Free again: the resume extends the run.
+  const Result resumed = run_cli("run --resume " + out + " --set time.end_time=0.004");
+  EXPECT_EQ(resumed.code, 0) << resumed.output;
+  EXPECT_NE(read_text(fs::path(out) / "series.csv"), series);
+}
+
+TEST_F(CliTest, RunTakesADirectoryThatHoldsOnlyALeftOverLock) {
+  const std::string cfg = write("ok.toml", kSmallCase);
+  const fs::path out = dir_ / "run";
+  fs::create_directories(out);
+  std::ofstream(out / ".run.lock").put('\n');
+  const Result r = run_cli("run " + cfg + " -o " + out.string());
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_TRUE(fs::exists(out / "series.csv"));
 }
 
 } // namespace
