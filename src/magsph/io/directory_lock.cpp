@@ -29,4 +29,13 @@ DirectoryLock::~DirectoryLock() {
   close(fd_);
 }
 
+bool lock_is_held(const std::filesystem::path& dir, const std::string& file_name) {
+  const int fd = open((dir / file_name).c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0)
+    return false;
+  const bool held = flock(fd, LOCK_SH | LOCK_NB) != 0 && errno == EWOULDBLOCK;
+  close(fd); // drops the probe's own lock, if it took one
+  return held;
+}
+
 } // namespace magsph

@@ -25,4 +25,9 @@ private:
   int fd_ = -1;
 };
 
+/// Whether a process holds the DirectoryLock \p dir / \p file_name now (false when the file
+/// does not exist or cannot be opened). A probe, for reports: it takes a shared lock for a
+/// moment.
+bool lock_is_held(const std::filesystem::path& dir, const std::string& file_name);
+
 } // namespace magsph

@@ -40,13 +40,11 @@ std::string host_name() {
   return gethostname(buf, sizeof buf - 1) == 0 ? buf : "unknown";
 }
 
-constexpr const char* kLockFile = ".run.lock";
-
 /// Whether \p dir holds something besides its lock file (a run that failed before it wrote
 /// anything leaves the lock behind, unlocked).
 bool holds_output(const fs::path& dir) {
   for (const fs::directory_entry& e : fs::directory_iterator(dir))
-    if (e.path().filename() != kLockFile)
+    if (e.path().filename() != kRunLockFile)
       return true;
   return false;
 }
@@ -55,7 +53,7 @@ bool holds_output(const fs::path& dir) {
 /// end (directory_lock.hpp).
 std::unique_ptr<DirectoryLock> lock_run_directory(const fs::path& dir) {
   return std::make_unique<DirectoryLock>(
-      dir, kLockFile,
+      dir, kRunLockFile,
       fmt::format("run directory {} is in use by another magsph process (a run, a resume or a "
                   "sweep's run); wait for it to end or stop it first",
                   dir.string()));

@@ -14,6 +14,9 @@
 
 namespace magsph {
 
+/// The file in a run directory that the run holds locked while it runs (directory_lock.hpp).
+inline constexpr const char* kRunLockFile = ".run.lock";
+
 struct JobOptions {
   std::string config;                      ///< config file (ignored when resuming)
   std::vector<std::string> overrides;      ///< --set key=value

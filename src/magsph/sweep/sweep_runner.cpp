@@ -21,7 +21,9 @@
 
 #include "magsph/config/config_reader.hpp"
 #include "magsph/core/error.hpp"
+#include "magsph/io/csv_table.hpp"
 #include "magsph/io/directory_lock.hpp"
+#include "magsph/run/job.hpp"
 #include "magsph/run/runner.hpp"
 #include "magsph/sweep/sweep_plan.hpp"
 #include "magsph/sweep/sweep_summary.hpp"
@@ -30,6 +32,9 @@ namespace magsph {
 namespace {
 
 namespace fs = std::filesystem;
+
+/// The file in a sweep's output directory that the sweep holds locked while it runs.
+constexpr const char* kSweepLockFile = ".sweep.lock";
 using Clock = std::chrono::steady_clock;
 
 /// How often the children are polled.
@@ -94,10 +99,30 @@ std::string joined(const std::vector<std::string>& overrides, std::size_t from, 
   return out;
 }
 
+/// Where an unfinished run stands: "at t = T [T]" from the last whole row of its series,
+/// and ", running" while a process holds its directory; "" for a run not begun.
+std::string progress(const PlannedRun& p) {
+  if (p.action == RunAction::Start || p.action == RunAction::Skip)
+    return "";
+  std::string at;
+  try {
+    const CsvTable series = read_csv_table((fs::path(p.dir) / "series.csv").string());
+    const auto time = series.find("time");
+    if (time && !series.rows.empty())
+      at = fmt::format("at t = {:.6g} [T]", series.rows.back()[*time]);
+  } catch (const IoError&) { // no series yet, or one that cannot be read: say nothing of it
+  }
+  if (lock_is_held(p.dir, kRunLockFile))
+    at += at.empty() ? "running" : ", running";
+  return at.empty() ? "" : "  [" + at + "]";
+}
+
 void list(const SweepPlan& plan, std::ostream& out) {
   const SweepFile& s = plan.sweep;
   out << fmt::format("{}: {} run(s), {} at a time, {} thread(s) each\n  base   {}\n  output {}\n",
                      s.path, plan.runs.size(), plan.jobs, s.threads_per_run, s.base, s.output);
+  if (lock_is_held(s.output, kSweepLockFile))
+    out << "  a magsph sweep is running in this output directory now\n";
   const std::size_t fixed = s.set.size();
   if (!plan.runs.empty()) {
     const auto& o = plan.runs.front().run.overrides;
@@ -108,9 +133,10 @@ void list(const SweepPlan& plan, std::ostream& out) {
   for (const PlannedRun& p : plan.runs)
     width = std::max(width, p.run.name.size());
   for (const PlannedRun& p : plan.runs)
-    out << fmt::format("  {:<16}  {:<{}}  {}{}\n", action_name(p.action), p.run.name, width,
+    out << fmt::format("  {:<16}  {:<{}}  {}{}{}\n", action_name(p.action), p.run.name, width,
                        joined(p.run.overrides, fixed, p.run.overrides.size() - 1),
-                       p.end_time ? fmt::format("  (to t = {:.6g} [T])", *p.end_time) : "");
+                       p.end_time ? fmt::format("  (to t = {:.6g} [T])", *p.end_time) : "",
+                       progress(p));
 }
 
 struct Child {
@@ -134,7 +160,7 @@ SweepResult run_sweep(const SweepFile& sweep, const SweepOptions& o) {
     return result;
   }
   fs::create_directories(fs::path(sweep.output) / "logs");
-  const DirectoryLock lock(sweep.output, ".sweep.lock",
+  const DirectoryLock lock(sweep.output, kSweepLockFile,
                            fmt::format("another magsph sweep is running in {}", sweep.output));
 
   const auto t0 = Clock::now();

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "magsph/io/directory_lock.hpp"
 #include "magsph/run/job.hpp"
 #include "magsph/sweep/sweep_file.hpp"
 #include "support/run_cli.hpp"
@@ -100,16 +101,23 @@ TEST(SweepCli, RunsEveryRunWritesTheSummaryAndSkipsFinishedRuns) {
   EXPECT_EQ(read_text(out / "summary.csv"), summary);
 }
 
+/// Run 0 of \p sweep as the sweep would start it, stopped at step 10 of its 32.
+JobOptions interrupt_first_run(const std::string& sweep, const fs::path& dir) {
+  const SweepFile file = read_sweep_file(sweep);
+  JobOptions job;
+  job.config = file.base;
+  job.overrides = expand_sweep(file)[0].overrides;
+  job.dir = (dir / "out" / "0000_eta0=0.5").string();
+  job.stop_at_step = 10;
+  EXPECT_TRUE(run_job(job).interrupted);
+  return job;
+}
+
 TEST(SweepCli, AnInterruptedRunIsResumed) {
   TempDir dir;
   const std::string sweep = write_sweep(dir.path(), kTwoRuns);
-  const SweepFile file = read_sweep_file(sweep);
-  JobOptions job; // run 0 as the sweep would start it, stopped at step 10
-  job.config = file.base;
-  job.overrides = expand_sweep(file)[0].overrides;
-  job.dir = (dir.path() / "out" / "0000_eta0=0.5").string();
-  job.stop_at_step = 10;
-  ASSERT_TRUE(run_job(job).interrupted);
+  const JobOptions job = interrupt_first_run(sweep, dir.path());
+  ASSERT_TRUE(fs::exists(fs::path(job.dir) / "checkpoint.h5"));
   // The wall time goes on from the record: make the first invocation look 1000 s long.
   const fs::path record_path = fs::path(job.dir) / "run.toml";
   std::string record = read_text(record_path);
@@ -135,6 +143,44 @@ TEST(SweepCli, AnInterruptedRunIsResumed) {
   const double wall = std::stod(rows[1][column]); // the resumed run: 1000 s and its second part
   EXPECT_GE(wall, 1000.0);
   EXPECT_LT(wall, 1100.0);
+}
+
+TEST(SweepCli, DryRunSaysWhereAnUnfinishedRunStandsAndWhatIsRunning) {
+  TempDir dir;
+  const std::string sweep = write_sweep(dir.path(), kTwoRuns);
+  const JobOptions job = interrupt_first_run(sweep, dir.path()); // at t = 10 x 0.02/32
+  ASSERT_TRUE(fs::exists(fs::path(job.dir) / "checkpoint.h5"));
+
+  const auto idle = run_cli("sweep --dry-run " + sweep);
+  ASSERT_EQ(idle.code, 0) << idle.output;
+  EXPECT_NE(idle.output.find("0000_eta0=0.5  --set fluid.eta0=0.5  [at t = 0.00625 [T]]\n"),
+            std::string::npos)
+      << idle.output;
+  EXPECT_NE(idle.output.find("0001_eta0=1    --set fluid.eta0=1.0\n"), std::string::npos)
+      << idle.output;
+  EXPECT_EQ(idle.output.find("running"), std::string::npos) << idle.output;
+
+  {
+    // What a run of run 0's directory and a sweep of the output hold while they run.
+    const DirectoryLock run(job.dir, kRunLockFile, "busy");
+    {
+      const DirectoryLock other_sweep(dir.path() / "out", ".sweep.lock", "busy");
+      const auto busy = run_cli("sweep --dry-run " + sweep);
+      ASSERT_EQ(busy.code, 0) << busy.output;
+      EXPECT_NE(busy.output.find("[at t = 0.00625 [T], running]"), std::string::npos)
+          << busy.output;
+      EXPECT_NE(busy.output.find("a magsph sweep is running in this output directory now"),
+                std::string::npos)
+          << busy.output;
+    }
+    // The sweep leaves the run in use alone, runs the other and says why it did not finish.
+    const auto r = run_cli("sweep " + sweep + " --jobs 1");
+    EXPECT_EQ(r.code, 1) << r.output;
+    EXPECT_NE(r.output.find("is in use by another magsph process"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("1 of 2 run(s) completed, 1 failed"), std::string::npos) << r.output;
+  }
+  EXPECT_NE(read_text(fs::path(job.dir) / "run.toml").find("status = \"interrupted\""),
+            std::string::npos);
 }
 
 TEST(SweepCli, ALaterEndTimeExtendsCompletedRunsFromTheirCheckpoints) {
