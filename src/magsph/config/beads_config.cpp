@@ -57,6 +57,9 @@ void add_random_chains(Section& s, SimulationParams& p, int first_chain,
                                {"yz", O::PlaneYZ},
                                {"x", O::AlongX},
                                {"any", O::Any}});
+  using P = RandomChainsSpec::TurningPlane;
+  spec.turning_plane = s.one_of("turning_plane", spec.turning_plane,
+                                {{"none", P::None}, {"xz", P::XZ}, {"xy", P::XY}, {"yz", P::YZ}});
   spec.rigid = s.get("rigid", spec.rigid);
   s.reject_unknown_keys();
   for (const char* key : {"count", "beads", "spacing", "radius", "seed", "clearance"})

@@ -67,6 +67,43 @@ bool fits(const std::vector<Vec3>& chain, const std::vector<Vec3>& placed, const
   return true;
 }
 
+/// The axis normal to a turning plane: 1 (y) for xz, 2 (z) for xy, 0 (x) for yz.
+int normal_axis(RandomChainsSpec::TurningPlane plane) {
+  using P = RandomChainsSpec::TurningPlane;
+  return plane == P::XZ ? 1 : plane == P::XY ? 2 : 0;
+}
+
+double component(const Vec3& v, int axis) {
+  return axis == 0 ? v.x : axis == 1 ? v.y : v.z;
+}
+
+/// Whether chain \p c keeps its clearance however it turns in the plane with normal \p axis and
+/// however the flow carries it along that plane: its bead centres sweep the disk of radius
+/// rho = (beads - 1) spacing / 2 about its centre, so it needs a bead diameter and the
+/// clearance between its plane and every placed chain's (minimum image), its own images
+/// across the disk in the plane's periodic directions, and the walls across the disk when the
+/// plane holds z.
+bool turns_clear(const ChainSpec& c, const std::vector<ChainSpec>& placed, const Box& g, int axis,
+                 double a, double clearance) {
+  const double rho = 0.5 * (c.count - 1) * c.spacing, contact = 2.0 * a + clearance;
+  for (int d = 0; d < 3; ++d) {
+    if (!g.periodic(d))
+      continue;
+    const double l = component(g.length(), d);
+    if (d == axis ? l < contact : l - 2.0 * rho < contact)
+      return false; // its own image, one box length away
+  }
+  if (!g.periodic(2) && axis != 2) { // the plane holds z: the walls
+    const double z = c.center.z, reach = rho + a;
+    if (z - reach < clearance || z + reach > g.length().z - clearance)
+      return false;
+  }
+  for (const ChainSpec& other : placed)
+    if (std::abs(component(g.min_image(c.center - other.center), axis)) < contact)
+      return false;
+  return true;
+}
+
 } // namespace
 
 std::vector<Vec3> chain_bead_centres(const ChainSpec& c) {
@@ -110,16 +147,21 @@ std::vector<ChainSpec> place_random_chains(const RandomChainsSpec& spec, const B
       std::vector<Vec3> beads = chain_bead_centres(c);
       if (!fits(beads, placed, g, a, clearance))
         continue;
+      if (spec.turning_plane != RandomChainsSpec::TurningPlane::None &&
+          !turns_clear(c, chains, g, normal_axis(spec.turning_plane), a, clearance))
+        continue;
       placed.insert(placed.end(), beads.begin(), beads.end());
       chains.push_back(c);
       done = true;
     }
     if (!done)
-      throw SetupError(fmt::format("cannot place chain {} of {} ({} beads, spacing {:.6g}, "
-                                   "clearance {:.6g}a) in the {:.6g} x {:.6g} x {:.6g} box: "
-                                   "{} random tries failed",
-                                   k + 1, spec.chains, spec.beads, spec.spacing, spec.clearance,
-                                   box.lx, box.ly, box.lz, spec.max_attempts));
+      throw SetupError(fmt::format(
+          "cannot place chain {} of {} ({} beads, spacing {:.6g}, "
+          "clearance {:.6g}a{}) in the {:.6g} x {:.6g} x {:.6g} box: "
+          "{} random tries failed",
+          k + 1, spec.chains, spec.beads, spec.spacing, spec.clearance,
+          spec.turning_plane == RandomChainsSpec::TurningPlane::None ? "" : ", clear as they turn",
+          box.lx, box.ly, box.lz, spec.max_attempts));
   }
   return chains;
 }

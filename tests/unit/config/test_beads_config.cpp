@@ -1,4 +1,5 @@
 // The [beads] section: single beads, chains, rigid groups, and the geometric checks.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <string>
@@ -10,20 +11,19 @@
 namespace magsph {
 namespace {
 
-constexpr const char* kBox = R"([box]
-kind = "walls"
-lx = 6.0
-ly = 6.0
-lz = 6.0
-[fluid]
-dx = 0.3
-[flow]
-shear_rate = 0.1
-)";
+/// A walled box's tables, with a shear so that beads have a flow to sit in.
+std::string walls_box(double lx, double ly, double lz, double dx) {
+  return fmt::format("[box]\nkind = \"walls\"\nlx = {}\nly = {}\nlz = {}\n[fluid]\ndx = {}\n"
+                     "[flow]\nshear_rate = 0.1\n",
+                     lx, ly, lz, dx);
+}
 
-std::string first_issue(const std::string& text) {
+const std::string kBox = walls_box(6.0, 6.0, 6.0, 0.3);
+const std::string kWideBox = walls_box(20.0, 20.0, 10.0, 0.5); // 10a between the walls
+
+std::string first_issue(const std::string& text, const std::string& box = kBox) {
   try {
-    (void)parse_config(std::string(kBox) + text, "beads.toml");
+    (void)parse_config(box + text, "beads.toml");
   } catch (const ConfigError& e) {
     return e.issues().front().to_string();
   }
@@ -32,7 +32,7 @@ std::string first_issue(const std::string& text) {
 }
 
 TEST(BeadsConfig, ChainIsExpandedAlongItsDirection) {
-  const SimulationParams p = parse_config(std::string(kBox) + R"(
+  const SimulationParams p = parse_config(kBox + R"(
 [[beads.chain]]
 count = 3
 center = [3.0, 3.0, 3.0]
@@ -51,7 +51,7 @@ rigid = true
 }
 
 TEST(BeadsConfig, RoundTripWithBeads) {
-  const SimulationParams p = parse_config(std::string(kBox) + R"(
+  const SimulationParams p = parse_config(kBox + R"(
 [beads]
 density = 2.0
 [[beads.bead]]
@@ -183,9 +183,27 @@ orientation = "xz"
   EXPECT_EQ(q.beads.beads[4].chain, p.beads.beads[4].chain);
 }
 
+TEST(BeadsConfig, RandomChainsTakeTheirTurningPlane) {
+  // Seven-bead chains lying in a box 10a high fit; turning in xz they reach 7a up and down.
+  const std::string table = R"(
+[beads.random_chains]
+count = 1
+orientation = "x"
+)";
+  EXPECT_EQ(parse_config(kWideBox + table, "beads.toml").beads.beads.size(), 7u);
+  const std::string turning = first_issue(table + "turning_plane = \"xz\"\n", kWideBox);
+  EXPECT_NE(turning.find("beads.random_chains.count: cannot place chain 1 of 1 (7 beads, "
+                         "spacing 2.004, clearance 1a, clear as they turn)"),
+            std::string::npos)
+      << turning;
+  const std::string bad = first_issue(table + "turning_plane = \"xq\"\n", kWideBox);
+  EXPECT_NE(bad.find("beads.random_chains.turning_plane: must be one of"), std::string::npos)
+      << bad;
+}
+
 TEST(BeadsConfig, RandomChainsThatCannotFitOrBadKeysAreReportedAtTheirTable) {
   const auto issues = testing_support::config_issues([] {
-    (void)parse_config(std::string(kBox) + R"(
+    (void)parse_config(kBox + R"(
 [beads.random_chains]
 count = 2
 orientation = "diagonal"
