@@ -73,10 +73,6 @@ int normal_axis(RandomChainsSpec::TurningPlane plane) {
   return plane == P::XZ ? 1 : plane == P::XY ? 2 : 0;
 }
 
-double component(const Vec3& v, int axis) {
-  return axis == 0 ? v.x : axis == 1 ? v.y : v.z;
-}
-
 /// Whether chain \p c keeps its clearance however it turns in the plane with normal \p axis and
 /// however the flow carries it along that plane: its bead centres sweep the disk of radius
 /// rho = (beads - 1) spacing / 2 about its centre, so it needs a bead diameter and the
@@ -89,7 +85,7 @@ bool turns_clear(const ChainSpec& c, const std::vector<ChainSpec>& placed, const
   for (int d = 0; d < 3; ++d) {
     if (!g.periodic(d))
       continue;
-    const double l = component(g.length(), d);
+    const double l = g.length()[d];
     if (d == axis ? l < contact : l - 2.0 * rho < contact)
       return false; // its own image, one box length away
   }
@@ -99,7 +95,7 @@ bool turns_clear(const ChainSpec& c, const std::vector<ChainSpec>& placed, const
       return false;
   }
   for (const ChainSpec& other : placed)
-    if (std::abs(component(g.min_image(c.center - other.center), axis)) < contact)
+    if (std::abs(g.min_image(c.center - other.center)[axis]) < contact)
       return false;
   return true;
 }
