@@ -40,15 +40,6 @@ std::string host_name() {
   return gethostname(buf, sizeof buf - 1) == 0 ? buf : "unknown";
 }
 
-/// Whether \p dir holds something besides its lock file (a run that failed before it wrote
-/// anything leaves the lock behind, unlocked).
-bool holds_output(const fs::path& dir) {
-  for (const fs::directory_entry& e : fs::directory_iterator(dir))
-    if (e.path().filename() != kRunLockFile)
-      return true;
-  return false;
-}
-
 /// The lock a run holds on its directory from before it reads or writes anything in it to its
 /// end (directory_lock.hpp).
 std::unique_ptr<DirectoryLock> lock_run_directory(const fs::path& dir) {
@@ -103,6 +94,18 @@ struct Record {
 
 } // namespace
 
+bool run_directory_holds_output(const std::filesystem::path& dir) {
+  std::error_code ec; // what cannot be read counts as nothing: writing there will say why
+  if (!fs::exists(dir, ec))
+    return false;
+  if (!fs::is_directory(dir, ec))
+    return true;
+  for (const fs::directory_entry& e : fs::directory_iterator(dir, ec))
+    if (e.path().filename() != kRunLockFile)
+      return true;
+  return false;
+}
+
 JobResult run_job(const JobOptions& o) {
   const fs::path dir = o.dir;
   const std::string resolved_path = (dir / "config.resolved.toml").string();
@@ -117,7 +120,7 @@ JobResult run_job(const JobOptions& o) {
     checkpoint = read_checkpoint(dir.string());
   } else {
     params = load_config(o.config, o.overrides);
-    if (fs::exists(dir) && (!fs::is_directory(dir) || holds_output(dir)) && !o.force)
+    if (run_directory_holds_output(dir) && !o.force)
       throw IoError(fmt::format("run directory {} exists and is not empty (use --force to reuse "
                                 "it, --resume to continue)",
                                 dir.string()));

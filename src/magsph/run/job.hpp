@@ -6,6 +6,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <filesystem>
 #include <iosfwd>
 #include <string>
 #include <vector>
@@ -16,6 +17,12 @@ namespace magsph {
 
 /// The file in a run directory that the run holds locked while it runs (directory_lock.hpp).
 inline constexpr const char* kRunLockFile = ".run.lock";
+
+/// Whether \p dir holds anything of a run: false when it does not exist, is empty, or holds
+/// only a left-over kRunLockFile (a run that failed before it wrote anything leaves the lock
+/// behind, unlocked); true for a path that is not a directory. A fresh run refuses such a
+/// directory without --force, and a sweep starts a run afresh only where it holds nothing.
+bool run_directory_holds_output(const std::filesystem::path& dir);
 
 struct JobOptions {
   std::string config;                      ///< config file (ignored when resuming)

@@ -12,6 +12,7 @@
 #include "magsph/config/config_loader.hpp"
 #include "magsph/config/config_reader.hpp"
 #include "magsph/core/error.hpp"
+#include "magsph/run/job.hpp"
 #include "magsph/run/run_record.hpp"
 
 namespace magsph {
@@ -105,8 +106,7 @@ const char* action_name(RunAction action) {
 }
 
 RunAction run_action(const std::string& dir) {
-  std::error_code ec;
-  if (!fs::exists(dir, ec) || fs::is_empty(dir, ec))
+  if (!run_directory_holds_output(dir))
     return RunAction::Start;
   if (read_run_record(dir).status == "completed")
     return RunAction::Skip;

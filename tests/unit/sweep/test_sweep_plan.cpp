@@ -96,6 +96,8 @@ TEST(SweepPlan, TheRunDirectoryDecidesStartResumeOrSkip) {
   EXPECT_EQ(run_action(run.string()), RunAction::Start); // absent
   fs::create_directories(run);
   EXPECT_EQ(run_action(run.string()), RunAction::Start); // empty
+  std::ofstream(run / ".run.lock").put('\n');
+  EXPECT_EQ(run_action(run.string()), RunAction::Start); // a failed start's left-over lock only
   record("running");                                     // killed before a checkpoint
   EXPECT_EQ(run_action(run.string()), RunAction::StartForce);
   std::ofstream(run / "checkpoint.prev.h5") << "x";
