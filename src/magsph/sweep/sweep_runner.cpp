@@ -99,19 +99,27 @@ std::string joined(const std::vector<std::string>& overrides, std::size_t from, 
   return out;
 }
 
-/// Where an unfinished run stands: "at t = T [T]" from the last whole row of its series,
-/// and ", running" while a process holds its directory; "" for a run not begun.
-std::string progress(const PlannedRun& p) {
-  if (p.action == RunAction::Start || p.action == RunAction::Skip)
+/// Where a run stands: for an unfinished one "at t = T [T]" from the last whole row of its
+/// series and ", running" while a process holds its directory, and for any run with enough of
+/// a series its mean eta/eta0 as summary.csv would give it ("so far" while unfinished); "" for
+/// a run not begun.
+std::string progress(const PlannedRun& p, const SummaryOptions& options) {
+  if (p.action == RunAction::Start)
     return "";
   std::string at;
-  try {
-    const CsvTable series = read_csv_table((fs::path(p.dir) / "series.csv").string());
-    const auto time = series.find("time");
-    if (time && !series.rows.empty())
-      at = fmt::format("at t = {:.6g} [T]", series.rows.back()[*time]);
-  } catch (const IoError&) { // no series yet, or one that cannot be read: say nothing of it
+  if (p.action != RunAction::Skip) {
+    try {
+      const CsvTable series = read_csv_table((fs::path(p.dir) / "series.csv").string());
+      const auto time = series.find("time");
+      if (time && !series.rows.empty())
+        at = fmt::format("at t = {:.6g} [T]", series.rows.back()[*time]);
+    } catch (const IoError&) { // no series yet, or one that cannot be read: say nothing of it
+    }
   }
+  if (const SweepRow row = summarise_run(p.dir, options); row.average)
+    at += fmt::format("{}eta/eta0 {}{:.4g} +- {:.2g} ({} {})", at.empty() ? "" : ", ",
+                      p.action == RunAction::Skip ? "" : "so far ", row.average->mean,
+                      row.average->error, row.average->blocks, to_string(row.average->kind));
   if (lock_is_held(p.dir, kRunLockFile))
     at += at.empty() ? "running" : ", running";
   return at.empty() ? "" : "  [" + at + "]";
@@ -136,7 +144,7 @@ void list(const SweepPlan& plan, std::ostream& out) {
     out << fmt::format("  {:<16}  {:<{}}  {}{}{}\n", action_name(p.action), p.run.name, width,
                        joined(p.run.overrides, fixed, p.run.overrides.size() - 1),
                        p.end_time ? fmt::format("  (to t = {:.6g} [T])", *p.end_time) : "",
-                       progress(p));
+                       progress(p, s.summary));
 }
 
 struct Child {

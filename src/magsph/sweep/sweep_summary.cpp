@@ -78,10 +78,8 @@ SweepRow summarise_run(const std::string& dir, const SummaryOptions& options) {
   row.wall_seconds = record.wall_seconds;
   try {
     row.broken = has_breakup(d / "breakups.csv");
-    if (row.status != "completed") {
-      row.note = "not completed";
+    if (row.status == "pending")
       return row;
-    }
     const SimulationParams p = load_config((d / "config.resolved.toml").string());
     row.period = field_period(p.magnetics);
     row.shear_rate = p.flow.shear_rate;

@@ -16,9 +16,10 @@ namespace magsph {
 
 struct SweepRow {
   std::string status; ///< run.toml's status; "failed" or "pending" as the runner saw it
-  std::optional<ViscosityAverage> average; ///< completed runs with an eta series only
-  double period = 0.0;                     ///< [T] field period used; 0: none
-  double shear_rate = 0.0;                 ///< [T^-1] gamma_dot of the run's walls
+  /// Runs with an eta series only; for a run not completed, over what it has written so far
+  std::optional<ViscosityAverage> average;
+  double period = 0.0;     ///< [T] field period used; 0: none
+  double shear_rate = 0.0; ///< [T^-1] gamma_dot of the run's walls
   /// eta/eta0 over each whole field period counted back from the last sample, from the
   /// first sample on (transient included), earliest first: how the run settled
   std::vector<double> period_means;

@@ -1,5 +1,6 @@
 // `magsph sweep` end to end on a tiny Couette cell: two runs, summary.csv, a second invocation
 // that skips both, an interrupted run that is resumed, --dry-run, and bad input (exit code 2).
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -98,6 +99,14 @@ TEST(SweepCli, RunsEveryRunWritesTheSummaryAndSkipsFinishedRuns) {
   ASSERT_EQ(second.code, 0) << second.output;
   EXPECT_NE(second.output.find("2 completed before"), std::string::npos) << second.output;
   EXPECT_EQ(second.output.find("start  "), std::string::npos) << second.output;
+  // The status view gives each finished run's mean as the summary does.
+  const auto dry = run_cli("sweep --dry-run " + sweep);
+  ASSERT_EQ(dry.code, 0) << dry.output;
+  EXPECT_NE(dry.output.find(fmt::format("  [eta/eta0 {:.4g} +- ", std::stod(rows[1][3]))),
+            std::string::npos)
+      << dry.output << summary;
+  EXPECT_NE(dry.output.find(" (8 equal_blocks)]\n"), std::string::npos) << dry.output;
+  EXPECT_EQ(dry.output.find("so far"), std::string::npos) << dry.output;
   EXPECT_EQ(read_text(out / "summary.csv"), summary);
 }
 

@@ -54,7 +54,7 @@ TEST(SweepSummary, AveragesOverWholeFieldPeriodsOfTheRunsField) {
   EXPECT_EQ(*resumed.wall_seconds, 7200.5); // the sum over the invocations, when recorded
 }
 
-TEST(SweepSummary, JoiningIsNotABreakupAndUnfinishedRunsHaveNoAverage) {
+TEST(SweepSummary, JoiningIsNotABreakupAndUnfinishedRunsAreAveragedSoFar) {
   TempDir dir;
   write_run(dir, false);
   EXPECT_FALSE(summarise_run(dir.path().string(),
@@ -67,9 +67,16 @@ TEST(SweepSummary, JoiningIsNotABreakupAndUnfinishedRunsHaveNoAverage) {
   std::ofstream(dir.file("run.toml")) << "status = \"interrupted\"\n";
   const SweepRow row = summarise_run(dir.path().string(), {});
   EXPECT_EQ(row.status, "interrupted");
-  EXPECT_FALSE(row.average);
+  ASSERT_TRUE(row.average) << row.note; // over what the run has written so far
+  EXPECT_EQ(row.average->blocks, 9);
+  EXPECT_NEAR(row.average->mean, 1.5, 1e-6);
+  EXPECT_EQ(row.period_means.size(), 10u);
   EXPECT_FALSE(row.wall_seconds);
-  EXPECT_EQ(summarise_run(dir.file("absent"), {}).status, "pending");
+  std::ofstream(dir.file("run.toml")) << "status = \"running\"\n"; // killed: the same
+  EXPECT_NEAR(summarise_run(dir.path().string(), {}).average->mean, 1.5, 1e-6);
+  const SweepRow pending = summarise_run(dir.file("absent"), {});
+  EXPECT_EQ(pending.status, "pending");
+  EXPECT_FALSE(pending.average);
 }
 
 TEST(SweepSummary, ATransientStrainDiscardsMoreAndThePeriodMeansShowTheClimb) {
