@@ -8,7 +8,9 @@ Fig. 13), mason (Mn = 6 pi eta0 a^2 gamma_dot / F0, Fig. 11), chains (number of 
 --realisations combines the rows of one x (and one --by group) into the mean and the sample
 standard deviation of their eta/eta0 (Table II, Fig. 16). --martin-anderson fits the Mason-number
 line eta/eta0 - 1 = c / Mn of Martin & Anderson; --phi draws the paper's eta/eta0 = 1 + Mn*/Mn,
-Mn* = (1/5)(3/2)^(5/2) phi (Fig. 11; --phi auto: the runs' mean phi). --rigid-chain RMAX fits
+Mn* = (1/5)(3/2)^(5/2) phi (Fig. 11; --phi auto: the runs' mean phi). Rows of runs that have
+not completed (their means are those of what they have written so far) are left out unless
+--unfinished asks for them, drawn with a cross over the marker. --rigid-chain RMAX fits
 the law of a rigid chain turning with the field in Stokes flow, eta/eta0 = A - s B omega_H /
 gamma_dot (s = +1 co-rotating, -1 counter-rotating), to the co-rotating rows with
 gamma_dot/omega_H <= RMAX, and prints and draws it for both senses (docs/REPRODUCTION.md).
@@ -83,12 +85,18 @@ def config_group(run_dir, key):
 
 
 def rows_of(sweep_dir, s, args):
-    """(x, group, eta, error, broken, run directory) of every row of one sweep with an average,
-    x and group from the summary's columns or, for keys the sweep did not vary, the run's config."""
-    out = []
+    """(x, group, eta, error, broken, run directory, finished) of every row of one sweep with an
+    average, x and group from the summary's columns or, for keys the sweep did not vary, the
+    run's config; rows of unfinished runs only with --unfinished (a summary without a status
+    column counts every row as finished). Also returns how many unfinished rows were left out."""
+    out, left_out = [], 0
     for k, name in enumerate(s["name"]):
         eta = number(s["eta_over_eta0_mean"][k])
         if math.isnan(eta):
+            continue
+        finished = "status" not in s or s["status"][k] == "completed"
+        if not finished and not args.unfinished:
+            left_out += 1
             continue
         run_dir = os.path.join(sweep_dir, name)
         x = number(s[args.x][k]) if args.x in s else from_config(run_dir, args.x)
@@ -96,8 +104,8 @@ def rows_of(sweep_dir, s, args):
             fail(f"{sweep_dir}/summary.csv: {args.x} of {name} is not a number")
         group = s[args.by][k] if args.by in s else config_group(run_dir, args.by)
         out.append((x, group, eta, number(s["eta_over_eta0_error"][k]),
-                    int(number(s["broken"][k]) == 1), run_dir))
-    return out
+                    int(number(s["broken"][k]) == 1), run_dir, finished))
+    return out, left_out
 
 
 def realisations(points):
@@ -112,13 +120,17 @@ def realisations(points):
     return out
 
 
-def draw_points(ax, x, y, e, broken, g):
-    """Error bars, with the broken ones open."""
+def draw_points(ax, x, y, e, broken, g, unfinished=()):
+    """Error bars, with the broken ones open and the unfinished ones crossed."""
     line = ax.errorbar(x, y, yerr=e, marker="o", ms=4, capsize=3, lw=1, label=g)
     ox = [xi for xi, b in zip(x, broken) if b]
     if ox:
         ax.plot(ox, [yi for yi, b in zip(y, broken) if b], "o", ms=8, mfc="white",
                 color=line[0].get_color(), label=f"{g}: chain broke" if g else "chain broke")
+    ux = [xi for xi, u in zip(x, unfinished) if u]
+    if ux:
+        ax.plot(ux, [yi for yi, u in zip(y, unfinished) if u], "x", ms=9,
+                color=line[0].get_color(), label=f"{g}: not finished" if g else "not finished")
 
 
 def martin_anderson(ax, x, y, g):
@@ -147,7 +159,7 @@ def rigid_chain(ax, rows, rmax):
     print(f"rigid chain, fitted to {n} co-rotating rows with ratio <= {rmax:g}: "
           f"eta/eta0 = {a:.4f} -+ {b:.4f} / ratio")
     print(f"{'ratio':>8} {'sense':>8} {'eta/eta0':>9} {'law':>9} {'difference':>10}")
-    for x, g, eta, _, _, _ in sorted(rows, key=lambda r: (str(r[1]), r[0])):
+    for x, g, eta, *_ in sorted(rows, key=lambda r: (str(r[1]), r[0])):
         if g in SENSE_SIGN and x > 0:
             law = a - SENSE_SIGN[g] * b / x
             print(f"{x:>8.4g} {g:>8} {eta:>9.4f} {law:>9.4f} {eta - law:>+10.4f}")
@@ -179,22 +191,29 @@ def main():
     ap.add_argument("--rigid-chain", type=float, metavar="RMAX",
                     help="fit eta/eta0 = A - s B/ratio to the co-rotating rows with ratio <= RMAX "
                     "and draw it for both senses (needs --by magnetics.sense)")
+    ap.add_argument("--unfinished", action="store_true",
+                    help="draw the rows of runs not completed too (their means so far), crossed")
     ap.add_argument("--output", help="image (PNG or PDF; both are written); default "
                     "sweep.png in the first SWEEP_DIR")
     args = ap.parse_args()
 
     if args.phi and args.phi != "auto" and not number(args.phi) > 0:
         fail(f"--phi {args.phi}: needs a positive volume fraction or 'auto'")
-    rows = []
+    rows, left_out = [], 0
     for sweep_dir in args.sweep_dir:
         path = os.path.join(sweep_dir, "summary.csv")
         s = read_table(path)
         for col in ("name", "eta_over_eta0_mean", "eta_over_eta0_error", "broken"):
             if col not in s:
                 fail(f"{path} has no column {col!r}")
-        rows += rows_of(sweep_dir, s, args)
+        sweep_rows, n = rows_of(sweep_dir, s, args)
+        rows += sweep_rows
+        left_out += n
+    if left_out:
+        print(f"note: {left_out} row(s) of runs not completed left out (--unfinished draws them)")
     if not rows:
-        fail(f"no row of {', '.join(args.sweep_dir)} has an eta/eta0 average yet")
+        fail(f"no row of {', '.join(args.sweep_dir)} has an eta/eta0 average of a completed run yet"
+             + (" (--unfinished: of the runs so far)" if left_out else ""))
     groups = sorted(set(r[1] for r in rows), key=str)
     fig, ax = plt.subplots(figsize=(6, 4))
     by = args.by if groups != [None] else ""
@@ -202,10 +221,11 @@ def main():
     if args.realisations:
         print(f"{args.x:>24} {by:>{w}} {'N':>3} {'eta/eta0':>9} {'sigma_eta':>9} broken")
     else:
-        print(f"{args.x:>24} {by:>{w}} {'eta/eta0':>9} {'error':>7} broken")
+        print(f"{args.x:>24} {by:>{w}} {'eta/eta0':>9} {'error':>7} broken"
+              + (" finished" if args.unfinished else ""))
     all_x = []
     for g in groups:
-        pts = sorted((r[0], r[2], r[3], r[4]) for r in rows if r[1] == g)
+        pts = sorted((r[0], r[2], r[3], r[4], r[6]) for r in rows if r[1] == g)
         if args.realisations:
             table = realisations([(p[0], p[1], p[3]) for p in pts])
             for x, mean, std, n, nb in table:
@@ -215,10 +235,12 @@ def main():
             e, broken = [t[2] if t[3] > 1 else 0.0 for t in table], [t[4] > 0 for t in table]
         else:
             for p in pts:
-                print(f"{p[0]:>24.6g} {g or '':>{w}} {p[1]:>9.4f} {p[2]:>7.4f} {p[3]}")
-            x, y, e, broken = ([p[i] for p in pts] for i in range(4))
+                print(f"{p[0]:>24.6g} {g or '':>{w}} {p[1]:>9.4f} {p[2]:>7.4f} {p[3]}"
+                      + (f" {'yes' if p[4] else 'no':>13}" if args.unfinished else ""))
+            x, y, e, broken, finished = ([p[i] for p in pts] for i in range(5))
             e = [0.0 if math.isnan(v) else v for v in e]
-        draw_points(ax, x, y, e, broken, g)
+        draw_points(ax, x, y, e, broken, g,
+                    [] if args.realisations else [not f for f in finished])
         all_x += x
         if args.martin_anderson:
             martin_anderson(ax, x, y, g)

@@ -85,18 +85,19 @@ int cmd_run(const std::string& config, std::string out_dir, const std::vector<st
   return r.interrupted ? 130 : 0;
 }
 
-int cmd_sweep(const std::string& file, int jobs, bool dry_run) {
+int cmd_sweep(const std::string& file, int jobs, bool dry_run, bool summary_only) {
   SweepOptions o;
   o.executable = fs::read_symlink("/proc/self/exe").string();
   o.jobs = jobs > 0 ? std::optional<int>(jobs) : std::nullopt;
   o.dry_run = dry_run;
+  o.summary_only = summary_only;
   o.out = &std::cout;
   o.log = &std::cerr;
   o.stop = &g_stop;
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   const SweepResult r = run_sweep(read_input(file, [&] { return read_sweep_file(file); }), o);
-  return r.interrupted ? 130 : r.completed == r.runs || dry_run ? 0 : 1;
+  return r.interrupted ? 130 : r.completed == r.runs || dry_run || summary_only ? 0 : 1;
 }
 
 int cmd_check(const std::string& config, const std::vector<std::string>& sets) {
@@ -267,7 +268,12 @@ int main(int argc, char** argv) {
   sweep->add_option("sweep", sweep_file, "TOML sweep file")->required();
   sweep->add_option("--jobs", jobs, "runs in parallel (default: the sweep file's jobs)")
       ->check(CLI::Range(1, 4096));
-  sweep->add_flag("--dry-run", dry_run, "list and validate the runs, run nothing");
+  bool summary_only = false;
+  auto* dry = sweep->add_flag("--dry-run", dry_run, "list and validate the runs, run nothing");
+  sweep
+      ->add_flag("--summary", summary_only,
+                 "write summary.csv from the runs as they stand (means so far), run nothing")
+      ->excludes(dry);
 
   try {
     app.parse(argc, argv);
@@ -285,7 +291,7 @@ int main(int argc, char** argv) {
     if (*check)
       return cmd_check(config, sets);
     if (*sweep)
-      return cmd_sweep(sweep_file, jobs, dry_run);
+      return cmd_sweep(sweep_file, jobs, dry_run, summary_only);
     if (*bench) {
       if (bench_case == "fluid")
         return cmd_bench(particles, steps, threads, json, bench_isotropic, bench_continuity);

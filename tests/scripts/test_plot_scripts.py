@@ -130,13 +130,14 @@ def checks(tmp):
     a, b = 1.36, 0.26
     pts = [(0.16, "co", a - b / 0.16), (0.5, "co", a - b / 0.5), (1.0, "co", a - b),
            (3.6, "co", a - b / 3.6 - 0.1), (0.5, "counter", a + b / 0.5 + 0.03)]
-    def ratio_summary(sweep, rows):  # (ratio, sense, eta/eta0) per run
+    def ratio_summary(sweep, rows, status="completed"):  # (ratio, sense, eta/eta0) per run
         with open(os.path.join(sweep, "summary.csv"), "w") as f:
             f.write("index,name,magnetics.groups.ratio,magnetics.sense,eta_over_eta0_mean,"
                     "eta_over_eta0_error,eta_over_eta0_min,eta_over_eta0_max,n_blocks,"
                     "averaged_over,field_period[T],broken,wall_seconds,status\n")
             for k, (r, sense, eta) in enumerate(rows):
-                f.write(f"{k},run{k},{r},{sense},{eta!r},0.01,0,2,2,periods,1000,0,10,completed\n")
+                f.write(f"{k},run{k},{r},{sense},{eta!r},0.01,0,2,2,periods,1000,0,10,"
+                        f"{status if k == len(rows) - 1 else 'completed'}\n")
 
     ratio_summary(law, pts)
     out = run("plot_sweep.py", law, "--rigid-chain", "1", "--output", os.path.join(tmp, "l.png"))
@@ -151,6 +152,16 @@ def checks(tmp):
     out = run("plot_sweep.py", law, other, "--rigid-chain", "1", "--output", os.path.join(tmp, "l2.png"))
     check(f"{a:.4f} -+ {b:.4f} / ratio" in out and "+0.0500" in out and "+0.0300" in out,
           "two sweep directories: the second's counter row 0.05 above the first's law")
+    # A run not completed (its mean so far, 1.2345) is left out unless --unfinished.
+    part = os.path.join(tmp, "part")
+    os.makedirs(part)
+    ratio_summary(part, [(1.0, "co", 1.1), (2.0, "co", 1.2345)], status="interrupted")
+    out = run("plot_sweep.py", part, "--output", os.path.join(tmp, "u.png"))
+    check("1 row(s) of runs not completed left out" in out and "1.2345" not in out,
+          "an unfinished run's row is left out by default")
+    out = run("plot_sweep.py", part, "--unfinished", "--output", os.path.join(tmp, "u.png"))
+    check("1.2345" in out and out.count(" yes") == 1 and out.count(" no") == 1,
+          "--unfinished draws it and says which rows are finished")
 
     # solvent_moment.py on a checkpoint of the lattice at rest between walls: every fluid
     # particle's shear moment is the lattice's, 0.882 (lattice_shear_moment(1, false)), and the

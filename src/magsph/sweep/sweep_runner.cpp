@@ -24,6 +24,7 @@
 #include "magsph/io/csv_table.hpp"
 #include "magsph/io/directory_lock.hpp"
 #include "magsph/run/job.hpp"
+#include "magsph/run/run_record.hpp"
 #include "magsph/run/runner.hpp"
 #include "magsph/sweep/sweep_plan.hpp"
 #include "magsph/sweep/sweep_summary.hpp"
@@ -165,6 +166,15 @@ SweepResult run_sweep(const SweepFile& sweep, const SweepOptions& o) {
   if (o.dry_run) {
     if (o.out)
       list(plan, *o.out);
+    return result;
+  }
+  if (o.summary_only) { // atomic, so a sweep running in the directory can write it too
+    result.summary = write_summary(plan, {}, o.log);
+    for (const PlannedRun& p : plan.runs)
+      result.completed += read_run_record(p.dir).status == "completed" ? 1 : 0;
+    if (o.log)
+      *o.log << fmt::format("sweep: {} of {} run(s) completed; summary in {}\n", result.completed,
+                            plan.runs.size(), result.summary);
     return result;
   }
   fs::create_directories(fs::path(sweep.output) / "logs");

@@ -19,6 +19,7 @@ struct SweepOptions {
   std::string executable;                  ///< the magsph program (e.g. /proc/self/exe)
   std::optional<int> jobs;                 ///< overrides the sweep file's jobs
   bool dry_run = false;                    ///< list and validate the runs, run nothing
+  bool summary_only = false;               ///< write summary.csv as the runs stand, run nothing
   std::ostream* out = nullptr;             ///< the dry-run listing
   std::ostream* log = nullptr;             ///< progress; nullptr: silent
   const std::atomic<bool>* stop = nullptr; ///< stop request

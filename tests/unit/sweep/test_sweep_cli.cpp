@@ -108,6 +108,14 @@ TEST(SweepCli, RunsEveryRunWritesTheSummaryAndSkipsFinishedRuns) {
   EXPECT_NE(dry.output.find(" (8 equal_blocks)]\n"), std::string::npos) << dry.output;
   EXPECT_EQ(dry.output.find("so far"), std::string::npos) << dry.output;
   EXPECT_EQ(read_text(out / "summary.csv"), summary);
+  // --summary writes the same summary and runs nothing.
+  fs::remove(out / "summary.csv");
+  const auto only = run_cli("sweep --summary " + sweep);
+  ASSERT_EQ(only.code, 0) << only.output;
+  EXPECT_NE(only.output.find("2 of 2 run(s) completed; summary in"), std::string::npos)
+      << only.output;
+  EXPECT_EQ(read_text(out / "summary.csv"), summary);
+  EXPECT_EQ(run_cli("sweep --summary --dry-run " + sweep).code, 2); // one or the other
 }
 
 /// Run 0 of \p sweep as the sweep would start it, stopped at step 10 of its 32.
@@ -168,6 +176,15 @@ TEST(SweepCli, DryRunSaysWhereAnUnfinishedRunStandsAndWhatIsRunning) {
   EXPECT_NE(idle.output.find("0001_eta0=1    --set fluid.eta0=1.0\n"), std::string::npos)
       << idle.output;
   EXPECT_EQ(idle.output.find("running"), std::string::npos) << idle.output;
+  // --summary: the summary as the runs stand, with nothing started.
+  const auto only = run_cli("sweep --summary " + sweep);
+  ASSERT_EQ(only.code, 0) << only.output;
+  EXPECT_NE(only.output.find("0 of 2 run(s) completed"), std::string::npos) << only.output;
+  const auto rows = csv_rows(read_text(dir.path() / "out" / "summary.csv"));
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_EQ(rows[1][12], "interrupted");
+  EXPECT_EQ(rows[2][12], "pending");
+  EXPECT_FALSE(fs::exists(dir.path() / "out" / "0001_eta0=1"));
 
   {
     // What a run of run 0's directory and a sweep of the output hold while they run.
