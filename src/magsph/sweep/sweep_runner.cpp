@@ -24,7 +24,6 @@
 #include "magsph/io/csv_table.hpp"
 #include "magsph/io/directory_lock.hpp"
 #include "magsph/run/job.hpp"
-#include "magsph/run/run_record.hpp"
 #include "magsph/run/runner.hpp"
 #include "magsph/sweep/sweep_plan.hpp"
 #include "magsph/sweep/sweep_summary.hpp"
@@ -170,8 +169,8 @@ SweepResult run_sweep(const SweepFile& sweep, const SweepOptions& o) {
   }
   if (o.summary_only) { // atomic, so a sweep running in the directory can write it too
     result.summary = write_summary(plan, {}, o.log);
-    for (const PlannedRun& p : plan.runs)
-      result.completed += read_run_record(p.dir).status == "completed" ? 1 : 0;
+    for (const PlannedRun& p : plan.runs) // the plan read each run's status: completed ones
+      result.completed += p.action == RunAction::Skip || p.action == RunAction::Extend ? 1 : 0;
     if (o.log)
       *o.log << fmt::format("sweep: {} of {} run(s) completed; summary in {}\n", result.completed,
                             plan.runs.size(), result.summary);
