@@ -10,7 +10,8 @@ standard deviation of their eta/eta0 (Table II, Fig. 16). --martin-anderson fits
 line eta/eta0 - 1 = c / Mn of Martin & Anderson; --phi draws the paper's eta/eta0 = 1 + Mn*/Mn,
 Mn* = (1/5)(3/2)^(5/2) phi (Fig. 11; --phi auto: the runs' mean phi). Rows of runs that have
 not completed (their means are those of what they have written so far) are left out unless
---unfinished asks for them, drawn with a cross over the marker. --rigid-chain RMAX fits
+--unfinished asks for them, drawn with a cross over the marker (with --realisations, a pooled
+point is crossed when it holds one, and the table counts them). --rigid-chain RMAX fits
 the law of a rigid chain turning with the field in Stokes flow, eta/eta0 = A - s B omega_H /
 gamma_dot (s = +1 co-rotating, -1 counter-rotating), to the co-rotating rows with
 gamma_dot/omega_H <= RMAX, and prints and draws it for both senses (docs/REPRODUCTION.md).
@@ -109,14 +110,15 @@ def rows_of(sweep_dir, s, args):
 
 
 def realisations(points):
-    """One (x, mean, sample std, n, broken count) per x of points (x, eta, broken)."""
+    """One (x, mean, sample std, n, broken count, unfinished count) per x of points
+    (x, eta, broken, finished)."""
     out = []
     for x in sorted(set(p[0] for p in points)):
-        etas = [p[1] for p in points if p[0] == x]
-        n = len(etas)
-        mean = sum(etas) / n
-        std = math.sqrt(sum((e - mean) ** 2 for e in etas) / (n - 1)) if n > 1 else math.nan
-        out.append((x, mean, std, n, sum(p[2] for p in points if p[0] == x)))
+        at_x = [p for p in points if p[0] == x]
+        n = len(at_x)
+        mean = sum(p[1] for p in at_x) / n
+        std = math.sqrt(sum((p[1] - mean) ** 2 for p in at_x) / (n - 1)) if n > 1 else math.nan
+        out.append((x, mean, std, n, sum(p[2] for p in at_x), sum(not p[3] for p in at_x)))
     return out
 
 
@@ -219,7 +221,8 @@ def main():
     by = args.by if groups != [None] else ""
     w = max(10, len(by))
     if args.realisations:
-        print(f"{args.x:>24} {by:>{w}} {'N':>3} {'eta/eta0':>9} {'sigma_eta':>9} broken")
+        print(f"{args.x:>24} {by:>{w}} {'N':>3} {'eta/eta0':>9} {'sigma_eta':>9} broken"
+              + (" unfinished" if args.unfinished else ""))
     else:
         print(f"{args.x:>24} {by:>{w}} {'eta/eta0':>9} {'error':>7} broken"
               + (" finished" if args.unfinished else ""))
@@ -227,20 +230,22 @@ def main():
     for g in groups:
         pts = sorted((r[0], r[2], r[3], r[4], r[6]) for r in rows if r[1] == g)
         if args.realisations:
-            table = realisations([(p[0], p[1], p[3]) for p in pts])
-            for x, mean, std, n, nb in table:
+            table = realisations([(p[0], p[1], p[3], p[4]) for p in pts])
+            for x, mean, std, n, nb, nu in table:
                 sd = f"{std:.4f}" if n > 1 else "-"
-                print(f"{x:>24.6g} {g or '':>{w}} {n:>3} {mean:>9.4f} {sd:>9} {nb}")
+                print(f"{x:>24.6g} {g or '':>{w}} {n:>3} {mean:>9.4f} {sd:>9} {nb:>6}"
+                      + (f" {nu:>10}" if args.unfinished else ""))
             x, y = [t[0] for t in table], [t[1] for t in table]
             e, broken = [t[2] if t[3] > 1 else 0.0 for t in table], [t[4] > 0 for t in table]
+            unfinished = [t[5] > 0 for t in table]
         else:
             for p in pts:
                 print(f"{p[0]:>24.6g} {g or '':>{w}} {p[1]:>9.4f} {p[2]:>7.4f} {p[3]}"
                       + (f" {'yes' if p[4] else 'no':>13}" if args.unfinished else ""))
             x, y, e, broken, finished = ([p[i] for p in pts] for i in range(5))
             e = [0.0 if math.isnan(v) else v for v in e]
-        draw_points(ax, x, y, e, broken, g,
-                    [] if args.realisations else [not f for f in finished])
+            unfinished = [not f for f in finished]
+        draw_points(ax, x, y, e, broken, g, unfinished)
         all_x += x
         if args.martin_anderson:
             martin_anderson(ax, x, y, g)

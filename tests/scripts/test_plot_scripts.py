@@ -162,6 +162,19 @@ def checks(tmp):
     out = run("plot_sweep.py", part, "--unfinished", "--output", os.path.join(tmp, "u.png"))
     check("1.2345" in out and out.count(" yes") == 1 and out.count(" no") == 1,
           "--unfinished draws it and says which rows are finished")
+    # Pooled as realisations, a group that holds an unfinished run says how many it holds.
+    pool = os.path.join(tmp, "pool")
+    os.makedirs(pool)
+    ratio_summary(pool, [(1.0, "co", 1.1), (1.0, "co", 1.3)], status="interrupted")
+    out = run("plot_sweep.py", pool, "--realisations", "--by", "none", "--output",
+              os.path.join(tmp, "r.png"))
+    check("1.1000" in out and "unfinished" not in out.split("\n")[1],
+          "realisations without --unfinished pool the finished run only")
+    out = run("plot_sweep.py", pool, "--realisations", "--unfinished", "--by", "none",
+              "--output", os.path.join(tmp, "r.png"))
+    line = [l for l in out.split("\n") if "1.2000" in l]
+    check(len(line) == 1 and line[0].split()[1] == "2" and line[0].split()[-1] == "1",
+          "realisations with --unfinished: N = 2, mean 1.2, one of them unfinished")
 
     # solvent_moment.py on a checkpoint of the lattice at rest between walls: every fluid
     # particle's shear moment is the lattice's, 0.882 (lattice_shear_moment(1, false)), and the

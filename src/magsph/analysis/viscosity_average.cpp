@@ -119,7 +119,10 @@ ViscosityAverage average_viscosity(std::span<const double> t, std::span<const do
 }
 
 ViscositySeries read_viscosity_series(const std::string& series_csv) {
-  const CsvTable table = read_csv_table(series_csv);
+  return viscosity_series(read_csv_table(series_csv), series_csv);
+}
+
+ViscositySeries viscosity_series(const CsvTable& table, const std::string& series_csv) {
   const auto time = table.find("time");
   const auto eta = table.find("eta_over_eta0");
   if (!time)

@@ -35,6 +35,8 @@
 
 namespace magsph {
 
+struct CsvTable;
+
 /// A series too short, or sampled too coarsely, for the requested average.
 class AnalysisError : public Error {
 public:
@@ -94,6 +96,9 @@ struct ViscositySeries {
 /// IoError when the file cannot be read or lacks a column (a periodic box has no walls, so no
 /// eta_over_eta0).
 ViscositySeries read_viscosity_series(const std::string& series_csv);
+
+/// The same columns of a series already read (\p series_csv names it in the errors).
+ViscositySeries viscosity_series(const CsvTable& table, const std::string& series_csv);
 
 /// The period 2 pi / omega_H of a rotating or oscillating field; 0 for none or a static field.
 double field_period(const MagneticParams& magnetics);

@@ -21,7 +21,6 @@
 
 #include "magsph/config/config_reader.hpp"
 #include "magsph/core/error.hpp"
-#include "magsph/io/csv_table.hpp"
 #include "magsph/io/directory_lock.hpp"
 #include "magsph/run/job.hpp"
 #include "magsph/run/runner.hpp"
@@ -106,17 +105,11 @@ std::string joined(const std::vector<std::string>& overrides, std::size_t from, 
 std::string progress(const PlannedRun& p, const SummaryOptions& options) {
   if (p.action == RunAction::Start)
     return "";
+  const SweepRow row = summarise_run(p.dir, options);
   std::string at;
-  if (p.action != RunAction::Skip) {
-    try {
-      const CsvTable series = read_csv_table((fs::path(p.dir) / "series.csv").string());
-      const auto time = series.find("time");
-      if (time && !series.rows.empty())
-        at = fmt::format("at t = {:.6g} [T]", series.rows.back()[*time]);
-    } catch (const IoError&) { // no series yet, or one that cannot be read: say nothing of it
-    }
-  }
-  if (const SweepRow row = summarise_run(p.dir, options); row.average)
+  if (p.action != RunAction::Skip && row.last_time)
+    at = fmt::format("at t = {:.6g} [T]", *row.last_time);
+  if (row.average)
     at += fmt::format("{}eta/eta0 {}{:.4g} +- {:.2g} ({} {})", at.empty() ? "" : ", ",
                       p.action == RunAction::Skip ? "" : "so far ", row.average->mean,
                       row.average->error, row.average->blocks, to_string(row.average->kind));

@@ -80,10 +80,14 @@ SweepRow summarise_run(const std::string& dir, const SummaryOptions& options) {
     row.broken = has_breakup(d / "breakups.csv");
     if (row.status == "pending")
       return row;
+    const std::string series_csv = (d / "series.csv").string();
+    const CsvTable series = read_csv_table(series_csv);
+    if (const auto time = series.find("time"); time && !series.rows.empty())
+      row.last_time = series.rows.back()[*time];
     const SimulationParams p = load_config((d / "config.resolved.toml").string());
     row.period = field_period(p.magnetics);
     row.shear_rate = p.flow.shear_rate;
-    const ViscositySeries s = read_viscosity_series((d / "series.csv").string());
+    const ViscositySeries s = viscosity_series(series, series_csv);
     std::optional<double> transient = options.transient;
     if (options.transient_strain && row.shear_rate != 0.0 && !s.t.empty()) {
       const double default_transient =

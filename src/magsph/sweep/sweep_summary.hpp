@@ -30,6 +30,8 @@ struct SweepRow {
   bool broken = false;                ///< breakups.csv has a row with event = +1
   std::optional<double> wall_seconds; ///< from run.toml
   std::string note;                   ///< why there is no average, if there is none
+  /// [T] time of the series' last whole row; none before the run has written one
+  std::optional<double> last_time;
 };
 
 /// The row of the run in \p dir, averaged as \p options (the [summary] table) says.
