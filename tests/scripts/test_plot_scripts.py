@@ -168,7 +168,8 @@ def checks(tmp):
     ratio_summary(pool, [(1.0, "co", 1.1), (1.0, "co", 1.3)], status="interrupted")
     out = run("plot_sweep.py", pool, "--realisations", "--by", "none", "--output",
               os.path.join(tmp, "r.png"))
-    check("1.1000" in out and "unfinished" not in out.split("\n")[1],
+    header = [l for l in out.split("\n") if "sigma_eta" in l]
+    check("1.1000" in out and len(header) == 1 and "unfinished" not in header[0],
           "realisations without --unfinished pool the finished run only")
     out = run("plot_sweep.py", pool, "--realisations", "--unfinished", "--by", "none",
               "--output", os.path.join(tmp, "r.png"))
