@@ -12,11 +12,15 @@
 #include <cmath>
 #include <cstdint>
 #include <initializer_list>
+#include <optional>
 #include <vector>
 
 #include "cell_loop_density.hpp"
 #include "cluster_pair_forces.hpp"
+#include "magsph/core/error.hpp"
+#include "magsph/neighbour/row_decoder.hpp"
 #include "magsph/run/simulation.hpp"
+#include "shared_row_forces.hpp"
 #include "workload.hpp"
 
 namespace magsph::bench {
@@ -35,6 +39,38 @@ void BM_NeighbourBuild(benchmark::State& st) {
     benchmark::ClobberMemory();
   }
   report(st, s.state.particles.size(), thread_arg(st), s.list.pair_count(), s.bytes());
+}
+
+/// The rows of the reference list decoded one after the other into one buffer, as a pass does
+/// (decode_row_words): the decode's own cost, against the pass that follows it. The rows are
+/// encoded here as VerletList encodes them (16-bit offsets, escapes for the far ones).
+void BM_RowDecode(benchmark::State& st) {
+  PassSetup s(st.range(0), 1);
+  const std::size_t n = s.state.particles.size();
+  std::vector<std::uint16_t> words;
+  std::vector<std::size_t> start{0};
+  for (std::size_t i = 0; i < n; ++i) {
+    for (const std::uint32_t j : s.list.row(i)) {
+      if (j - i < 65536u) {
+        words.push_back(static_cast<std::uint16_t>(j - i));
+      } else {
+        words.insert(words.end(), {std::uint16_t{0}, static_cast<std::uint16_t>(j >> 16),
+                                   static_cast<std::uint16_t>(j & 0xffffu)});
+      }
+    }
+    start.push_back(words.size());
+  }
+  std::vector<std::uint32_t> row(s.list.max_row());
+  std::uint64_t check = 0;
+  for (auto _ : st) {
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::size_t m = decode_row_words(words.data() + start[i], words.data() + start[i + 1],
+                                             static_cast<std::uint32_t>(i), row.data());
+      check += m ? row[m - 1] : 0;
+    }
+    benchmark::DoNotOptimize(check);
+  }
+  report(st, n, 1, s.list.pair_count(), s.bytes());
 }
 
 /// SphFluid::compute_density: d_i = sum_j W_ij and the EOS pressure.
@@ -94,6 +130,45 @@ void BM_ForcePassWithRate(benchmark::State& st) {
   }
   report(st, s.state.particles.size(), thread_arg(st), s.list.pair_count(),
          s.bytes() + rate.capacity() * sizeof(double));
+}
+
+/// The continuity force pass over rows shared by groups of st.range(1) (shared_row_forces.hpp),
+/// one thread: the experiment against BM_ForcePassWithRate. The shared lists are built once
+/// (not timed), as the Verlet list is; the results must be the list pass's to the bit.
+void BM_ForcePassSharedRows(benchmark::State& st) {
+  PassSetup s(st.range(0), 1);
+  const SphFluid& fl = s.fluid;
+  const double rc2 = fl.kernel().cutoff() * fl.kernel().cutoff();
+  const FluidPairConstants c{
+      s.state.box, fl.kernel(), 5.0 * fl.params().eta0, 1.0 / fl.params().mass, 1e-30 * rc2, 0.0};
+  std::optional<SharedRowForces> made;
+  try {
+    made.emplace(c, static_cast<int>(st.range(1)));
+  } catch (const SetupError& e) { // a build without AVX-512
+    st.SkipWithError(e.what());
+    return;
+  }
+  SharedRowForces& pairs = *made;
+  ParticleStore& ps = s.state.particles;
+  pairs.build(s.list, ps.x);
+  std::vector<Vec3> a(ps.size());
+  std::vector<double> rate(ps.size());
+  for (auto _ : st) {
+    pairs.compute(ps.x, ps.v, ps.factors, a, rate);
+    benchmark::DoNotOptimize(a.data());
+    benchmark::ClobberMemory();
+  }
+  std::vector<double> list_rate(ps.size());
+  fl.compute_forces(s.list, s.state.surfaces, ps, s.scratch, nullptr, list_rate);
+  std::size_t differ = 0;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    differ += a[i].x != ps.a[i].x || a[i].y != ps.a[i].y || a[i].z != ps.a[i].z ||
+              rate[i] != list_rate[i];
+  if (differ)
+    st.SkipWithError("shared-row forces differ from the list's");
+  report(st, ps.size(), 1, s.list.pair_count(), s.bytes());
+  st.counters["shared_entries"] = pairs.entries_per_particle();
+  st.counters["differing"] = static_cast<double>(differ);
 }
 
 /// The fluid-fluid forces over cluster pairs (cluster_pair_forces.hpp), one thread: the
@@ -184,6 +259,14 @@ BENCHMARK(BM_DensityPass)->Apply(standard_sizes);
 BENCHMARK(BM_DensityCellLoop)->Apply(standard_sizes);
 BENCHMARK(BM_ForcePass)->Apply(standard_sizes);
 BENCHMARK(BM_ForcePassWithRate)->Apply(standard_sizes);
+BENCHMARK(BM_RowDecode)
+    ->ArgsProduct({{100000}, {0, 1}})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK(BM_ForcePassSharedRows)
+    ->ArgsProduct({{20000, 100000}, {0, 1, 2, 3, 4}})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 BENCHMARK(BM_ForcePassClusters)->Arg(100000)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_FullStep)->Apply(standard_sizes);
 BENCHMARK(BM_FullStepContinuity)->Apply(standard_sizes);

@@ -80,16 +80,26 @@ inline Lanes3 difference_lanes(const Vec3 a, const Vec3* base, const std::uint32
           _mm512_sub_pd(_mm512_set1_pd(a.z), b.z)};
 }
 
-/// The force pass's two pair sums for k = 0..7 (a block of gather_pair_sums): each j's
-/// PairFactors record in one 128-bit load, two 256-bit and one 512-bit insert a quarter, and
-/// the even and odd doubles apart by one two-source permute each.
+/// Eight indices from \p block, or, when only \p left < 8 remain there, their copy in
+/// \p padded with the last one repeated (lanes whose results are dropped).
+inline const std::uint32_t* whole_block(const std::uint32_t* block, std::size_t left,
+                                        std::uint32_t* padded) noexcept {
+  if (left >= kGatherLanes)
+    return block;
+  for (std::size_t k = 0; k < kGatherLanes; ++k)
+    padded[k] = block[k < left ? k : left - 1];
+  return padded;
+}
+
+/// The neighbours' 1/d_j^2 and P_j/d_j^2 for k = 0..7: each j's PairFactors record in one
+/// 128-bit load, two 256-bit and one 512-bit insert a quarter, and the even and odd doubles
+/// apart by one two-source permute each.
 struct PairSumLanes {
   __m512d sum_inv, sum_p;
 };
 static_assert(sizeof(PairFactors) == 2 * sizeof(double) && offsetof(PairFactors, p_over_d2) == 8,
               "a PairFactors record is loaded as two packed doubles");
-inline PairSumLanes pair_sum_lanes(const double inv_di2, const double p_over_di2,
-                                   const std::uint32_t* idx, const PairFactors* f) noexcept {
+inline PairSumLanes factor_lanes(const std::uint32_t* idx, const PairFactors* f) noexcept {
   const auto two = [&](int a, int b) {
     return _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(&f[idx[a]].inv_d2)),
                                 _mm_loadu_pd(&f[idx[b]].inv_d2), 1);
@@ -99,8 +109,16 @@ inline PairSumLanes pair_sum_lanes(const double inv_di2, const double p_over_di2
   const __m512d hi = _mm512_insertf64x4(_mm512_castpd256_pd512(two(4, 5)), two(6, 7), 1);
   const __m512i even = _mm512_setr_epi64(0, 2, 4, 6, 8, 10, 12, 14);
   const __m512i odd = _mm512_setr_epi64(1, 3, 5, 7, 9, 11, 13, 15);
-  return {_mm512_add_pd(_mm512_set1_pd(inv_di2), _mm512_permutex2var_pd(lo, even, hi)),
-          _mm512_add_pd(_mm512_set1_pd(p_over_di2), _mm512_permutex2var_pd(lo, odd, hi))};
+  return {_mm512_permutex2var_pd(lo, even, hi), _mm512_permutex2var_pd(lo, odd, hi)};
+}
+
+/// The force pass's two pair sums for k = 0..7 (a block of gather_pair_sums):
+/// 1/d_i^2 + 1/d_j^2 and P_i/d_i^2 + P_j/d_j^2.
+inline PairSumLanes pair_sum_lanes(const double inv_di2, const double p_over_di2,
+                                   const std::uint32_t* idx, const PairFactors* f) noexcept {
+  const PairSumLanes j = factor_lanes(idx, f);
+  return {_mm512_add_pd(_mm512_set1_pd(inv_di2), j.sum_inv),
+          _mm512_add_pd(_mm512_set1_pd(p_over_di2), j.sum_p)};
 }
 #endif
 

@@ -225,13 +225,8 @@ fluid_row_lanes(const FluidPairConstants c, std::size_t i, std::span<const std::
     const std::size_t len = std::min(kChunk, m - k0);
     RowTerms<Gradient, Rate> t;
     for (std::size_t b = 0; b < len; b += kGatherLanes) {
-      const std::uint32_t* block = idx + k0 + b;
       alignas(32) std::uint32_t padded[kGatherLanes];
-      if (const std::size_t left = len - b; left < kGatherLanes) {
-        for (std::size_t k = 0; k < kGatherLanes; ++k)
-          padded[k] = block[std::min(k, left - 1)];
-        block = padded;
-      }
+      const std::uint32_t* block = whole_block(idx + k0 + b, len - b, padded);
       Lanes3 g;
       if constexpr (Gradient) {
         const auto [force, q] = force_and_concentration_lanes<Wrap>(
