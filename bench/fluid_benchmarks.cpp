@@ -259,10 +259,7 @@ BENCHMARK(BM_DensityPass)->Apply(standard_sizes);
 BENCHMARK(BM_DensityCellLoop)->Apply(standard_sizes);
 BENCHMARK(BM_ForcePass)->Apply(standard_sizes);
 BENCHMARK(BM_ForcePassWithRate)->Apply(standard_sizes);
-BENCHMARK(BM_RowDecode)
-    ->ArgsProduct({{100000}, {0, 1}})
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime();
+BENCHMARK(BM_RowDecode)->Arg(100000)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_ForcePassSharedRows)
     ->ArgsProduct({{20000, 100000}, {0, 1, 2, 3, 4}})
     ->Unit(benchmark::kMillisecond)
