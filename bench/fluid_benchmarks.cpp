@@ -43,7 +43,7 @@ void BM_NeighbourBuild(benchmark::State& st) {
 
 /// The rows of the reference list decoded one after the other into one buffer, as a pass does
 /// (decode_row_words): the decode's own cost, against the pass that follows it. The rows are
-/// encoded here as VerletList encodes them (16-bit offsets, escapes for the far ones).
+/// encoded here by VerletList's encode_entry.
 void BM_RowDecode(benchmark::State& st) {
   PassSetup s(st.range(0), 1);
   const std::size_t n = s.state.particles.size();
@@ -51,12 +51,9 @@ void BM_RowDecode(benchmark::State& st) {
   std::vector<std::size_t> start{0};
   for (std::size_t i = 0; i < n; ++i) {
     for (const std::uint32_t j : s.list.row(i)) {
-      if (j - i < 65536u) {
-        words.push_back(static_cast<std::uint16_t>(j - i));
-      } else {
-        words.insert(words.end(), {std::uint16_t{0}, static_cast<std::uint16_t>(j >> 16),
-                                   static_cast<std::uint16_t>(j & 0xffffu)});
-      }
+      const std::size_t at = words.size();
+      words.resize(at + encoded_words(i, j));
+      encode_entry(words.data() + at, i, j);
     }
     start.push_back(words.size());
   }

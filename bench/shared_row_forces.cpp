@@ -9,32 +9,30 @@
 namespace magsph::bench {
 namespace {
 
+/// Pair (i, j) by the portable pair terms (the lanes' bits), added to row i's sums and taken
+/// from j's, as the list's pass does.
+void portable_pair(const FluidPairConstants& c, std::size_t i, std::uint32_t j, const Vec3* x,
+                   const Vec3* v, const PairFactors* f, Vec3* a, double* rate, Vec3& fi,
+                   double& ri) {
+  const Vec3 d = x[i] - x[j], u = v[i] - v[j];
+  const Vec3 g =
+      fluid_pair_term<false>(c, d, u, f[i].inv_d2 + f[j].inv_d2, f[i].p_over_d2 + f[j].p_over_d2);
+  const double r = continuity_pair_term(c, d, u);
+  fi += g, a[j] -= g, ri += r, rate[j] += r;
+}
+
 /// Row i alone by the portable pair terms, as the list's pass gives it.
 void single_row(const FluidPairConstants& c, std::size_t i, std::span<const std::uint32_t> row,
                 const Vec3* x, const Vec3* v, const PairFactors* f, Vec3* a, double* rate) {
   Vec3 fi{};
   double ri = 0.0;
-  for (const std::uint32_t j : row) {
-    const Vec3 d = x[i] - x[j], u = v[i] - v[j];
-    const Vec3 g =
-        fluid_pair_term<false>(c, d, u, f[i].inv_d2 + f[j].inv_d2, f[i].p_over_d2 + f[j].p_over_d2);
-    const double r = continuity_pair_term(c, d, u);
-    fi += g, a[j] -= g, ri += r, rate[j] += r;
-  }
+  for (const std::uint32_t j : row)
+    portable_pair(c, i, j, x, v, f, a, rate, fi, ri);
   a[i] += fi, rate[i] += ri;
 }
 
 #if MAGSPH_LANE_GATHER
 using namespace detail;
-
-/// Whether every pair of xi within the cut-off takes the plain difference as its minimum image
-/// (sph_fluid.cpp's test, for a fully periodic box whose positions lie in [0, L)).
-bool far_from_faces(const Box& box, const Vec3 xi, double margin) noexcept {
-  for (int k = 0; k < 3; ++k)
-    if (!(xi[k] > margin && xi[k] < box.length()[k] - margin))
-      return false;
-  return true;
-}
 
 /// One group's shared pairs, eight j at a time: the j's positions, velocities and factors
 /// gathered once, the pair terms of each of the G rows from them, then the rows' sums and each
@@ -49,13 +47,6 @@ void shared_row(const PairLaneConstants& lanes, std::size_t i0, const std::uint3
   double rs[G];
   for (int s = 0; s < G; ++s)
     fs[s] = row_sums[s], rs[s] = row_rates[s];
-  const auto wrap = [&](const Lanes3& d) {
-    if constexpr (!Wrap)
-      return d;
-    return Lanes3{min_image(d.x, lanes.length_x, lanes.inv_length_x),
-                  min_image(d.y, lanes.length_y, lanes.inv_length_y),
-                  min_image(d.z, lanes.length_z, lanes.inv_length_z)};
-  };
   for (std::size_t k0 = 0; k0 < m; k0 += kChunk) {
     const std::size_t len = std::min(kChunk, m - k0);
     alignas(64) double gx[G][kChunk], gy[G][kChunk], gz[G][kChunk], rt[G][kChunk];
@@ -67,7 +58,8 @@ void shared_row(const PairLaneConstants& lanes, std::size_t i0, const std::uint3
       for (int s = 0; s < G; ++s) {
         const std::size_t i = i0 + static_cast<std::size_t>(s);
         const Vec3 xi = x[i], vi = v[i];
-        const Lanes3 r = wrap(
+        const Lanes3 r = minimum_image_lanes<Wrap>(
+            lanes,
             {sub(broadcast(xi.x), xj.x), sub(broadcast(xi.y), xj.y), sub(broadcast(xi.z), xj.z)});
         const Lanes3 u{sub(broadcast(vi.x), vj.x), sub(broadcast(vi.y), vj.y),
                        sub(broadcast(vi.z), vj.z)};
@@ -78,7 +70,7 @@ void shared_row(const PairLaneConstants& lanes, std::size_t i0, const std::uint3
         const Lanes3 force = force_terms(lanes, g, ru, sums);
         _mm512_store_pd(gx[s] + b, force.x), _mm512_store_pd(gy[s] + b, force.y);
         _mm512_store_pd(gz[s] + b, force.z);
-        _mm512_store_pd(rt[s] + b, mul(mul(ru, g.wp), g.inv_r));
+        _mm512_store_pd(rt[s] + b, rate_terms(g, ru));
       }
     }
     for (std::size_t k = 0; k < len; ++k) {
@@ -147,7 +139,7 @@ double SharedRowForces::entries_per_particle() const noexcept {
 
 template <int G, bool Decode>
 void SharedRowForces::compute_groups(const Vec3* x, const Vec3* v, const PairFactors* f, Vec3* a,
-                                     double* rate) const {
+                                     double* rate, bool wrapped) const {
 #if MAGSPH_LANE_GATHER
   const PairLaneConstants lanes(c_);
   std::vector<std::uint32_t> row(Decode ? list_->max_row() : 0);
@@ -158,13 +150,8 @@ void SharedRowForces::compute_groups(const Vec3* x, const Vec3* v, const PairFac
     // The pairs inside the group, each row's in its order, in the portable terms (the lanes'
     // bits): they head their rows.
     for (std::uint32_t p = inner_start_[k]; p < inner_start_[k + 1]; p += 2) {
-      const std::uint32_t s = inner_[p], j = inner_[p + 1];
-      const std::size_t i = i0 + s;
-      const Vec3 d = x[i] - x[j], u = v[i] - v[j];
-      const Vec3 g = fluid_pair_term<false>(c_, d, u, f[i].inv_d2 + f[j].inv_d2,
-                                            f[i].p_over_d2 + f[j].p_over_d2);
-      const double r = continuity_pair_term(c_, d, u);
-      fs[s] += g, a[j] -= g, rs[s] += r, rate[j] += r;
+      const std::uint32_t s = inner_[p];
+      portable_pair(c_, i0 + s, inner_[p + 1], x, v, f, a, rate, fs[s], rs[s]);
     }
     const std::uint32_t* idx = entry_.data() + start_[k];
     std::size_t m = start_[k + 1] - start_[k];
@@ -174,7 +161,7 @@ void SharedRowForces::compute_groups(const Vec3* x, const Vec3* v, const PairFac
     }
     bool plain = true;
     for (int s = 0; s < G; ++s)
-      plain = plain && far_from_faces(c_.box, x[i0 + s], radius_);
+      plain = plain && far_from_periodic_faces(c_.box, x[i0 + s], radius_, wrapped);
     if (plain)
       shared_row<G, false>(lanes, i0, idx, m, x, v, f, a, rate, fs, rs);
     else
@@ -183,7 +170,7 @@ void SharedRowForces::compute_groups(const Vec3* x, const Vec3* v, const PairFac
       a[i0 + s] += fs[s], rate[i0 + s] += rs[s];
   }
 #else
-  (void)x, (void)v, (void)f, (void)a, (void)rate;
+  (void)x, (void)v, (void)f, (void)a, (void)rate, (void)wrapped;
 #endif
 }
 
@@ -192,21 +179,26 @@ void SharedRowForces::compute(std::span<const Vec3> xs, std::span<const Vec3> vs
                               std::span<double> rates) const {
   std::fill(as.begin(), as.end(), Vec3{});
   std::fill(rates.begin(), rates.end(), 0.0);
+  // As the list's pass: a row may skip the minimum image only while every position is wrapped.
+  const Vec3 l = c_.box.length();
+  const bool wrapped = std::all_of(xs.begin(), xs.end(), [&](const Vec3& p) {
+    return p.x >= 0.0 && p.x < l.x && p.y >= 0.0 && p.y < l.y && p.z >= 0.0 && p.z < l.z;
+  });
   switch (group_) {
   case 0:
-    compute_groups<1, true>(xs.data(), vs.data(), fs.data(), as.data(), rates.data());
+    compute_groups<1, true>(xs.data(), vs.data(), fs.data(), as.data(), rates.data(), wrapped);
     break;
   case 1:
-    compute_groups<1, false>(xs.data(), vs.data(), fs.data(), as.data(), rates.data());
+    compute_groups<1, false>(xs.data(), vs.data(), fs.data(), as.data(), rates.data(), wrapped);
     break;
   case 2:
-    compute_groups<2, false>(xs.data(), vs.data(), fs.data(), as.data(), rates.data());
+    compute_groups<2, false>(xs.data(), vs.data(), fs.data(), as.data(), rates.data(), wrapped);
     break;
   case 3:
-    compute_groups<3, false>(xs.data(), vs.data(), fs.data(), as.data(), rates.data());
+    compute_groups<3, false>(xs.data(), vs.data(), fs.data(), as.data(), rates.data(), wrapped);
     break;
   default:
-    compute_groups<4, false>(xs.data(), vs.data(), fs.data(), as.data(), rates.data());
+    compute_groups<4, false>(xs.data(), vs.data(), fs.data(), as.data(), rates.data(), wrapped);
     break;
   }
   for (std::size_t r = 0; r < tail_.size(); ++r)

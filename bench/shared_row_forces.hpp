@@ -42,8 +42,8 @@ public:
 
 private:
   template <int G, bool Decode>
-  void compute_groups(const Vec3* x, const Vec3* v, const PairFactors* f, Vec3* a,
-                      double* rate) const;
+  void compute_groups(const Vec3* x, const Vec3* v, const PairFactors* f, Vec3* a, double* rate,
+                      bool wrapped) const;
 
   FluidPairConstants c_;
   const VerletList* list_ = nullptr;

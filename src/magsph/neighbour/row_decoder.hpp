@@ -1,6 +1,7 @@
 #pragma once
 /// \file row_decoder.hpp
-/// Expands one row of the neighbour list's 16-bit encoding (VerletList) into 32-bit indices.
+/// The neighbour list's 16-bit row encoding (VerletList): encode_entry writes one entry and
+/// decode_row_words expands a row back into 32-bit indices.
 /// Each word w != 0 is the neighbour base + w; a word 0 is an escape followed by the index in
 /// two words, high first. Rows are decoded twice a step (density and force passes), so the
 /// common case, sixteen words without an escape, is one widening add of sixteen lanes, and so
@@ -11,6 +12,24 @@
 #include <cstdint>
 
 namespace magsph {
+
+/// Words that neighbour j of particle i (j > i) takes in the encoding: 1, or 3 with an escape.
+inline std::size_t encoded_words(std::size_t i, std::uint32_t j) noexcept {
+  return j - i <= 0xffff ? 1 : 3;
+}
+
+/// Writes the encoding of neighbour j of particle i (j > i) at \p out; returns the word after.
+inline std::uint16_t* encode_entry(std::uint16_t* out, std::size_t i, std::uint32_t j) noexcept {
+  const std::size_t delta = j - i;
+  if (delta <= 0xffff) {
+    *out++ = static_cast<std::uint16_t>(delta);
+  } else {
+    *out++ = 0;
+    *out++ = static_cast<std::uint16_t>(j >> 16);
+    *out++ = static_cast<std::uint16_t>(j & 0xffff);
+  }
+  return out;
+}
 
 /// Decodes the words [\p u, \p end) of a row whose particle is \p base into \p out (room for
 /// one entry a word). Returns the number of entries written.

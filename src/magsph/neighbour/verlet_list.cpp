@@ -78,19 +78,6 @@ Grid make_grid(const Box& box, std::span<const Vec3> x, double radius) {
   return g;
 }
 
-/// Writes the 16-bit encoding of neighbour j of particle i (j > i) at out.
-std::uint16_t* encode(std::uint16_t* out, std::size_t i, std::uint32_t j) noexcept {
-  const std::size_t delta = j - i;
-  if (delta <= 0xffff) {
-    *out++ = static_cast<std::uint16_t>(delta);
-  } else {
-    *out++ = 0;
-    *out++ = static_cast<std::uint16_t>(j >> 16);
-    *out++ = static_cast<std::uint16_t>(j & 0xffff);
-  }
-  return out;
-}
-
 /// Sorts [first, last) ascending: rows arrive as runs of cells whose particles are mostly in
 /// ascending order already, for which this beats std::sort at row lengths of ~60.
 template <class It> void insertion_sort(It first, It last) noexcept {
@@ -101,10 +88,6 @@ template <class It> void insertion_sort(It first, It last) noexcept {
       *hole = *(hole - 1);
     *hole = v;
   }
-}
-
-std::size_t encoded_words(std::size_t i, std::uint32_t j) noexcept {
-  return j - i <= 0xffff ? 1 : 3;
 }
 
 } // namespace
@@ -226,7 +209,7 @@ void VerletList::build(std::span<const Vec3> x, int threads, std::span<const Kin
       for (auto it = first; it != last; ++it) {
         const std::size_t at = w.size();
         w.resize(at + encoded_words(i, *it));
-        encode(w.data() + at, i, *it);
+        encode_entry(w.data() + at, i, *it);
       }
       offset_[i + 1] = static_cast<std::uint32_t>(w.size()); // the total is checked below
       pairs += m;

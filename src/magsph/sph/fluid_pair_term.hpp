@@ -28,6 +28,22 @@ struct FluidPairConstants {
   double isotropy; ///< w of the viscous weight 1 + w K4(e_ij)
 };
 
+/// Whether no pair of a particle at \p xi within the cut-off crosses a periodic face of the box:
+/// xi lies farther than the list radius (\p margin) from each, and every position is wrapped
+/// into [0, L) (\p wrapped). Then for every listed j the plain difference x_i - x_j is its
+/// minimum image to the bit, or both lie beyond the cut-off (where W and W' are exactly zero),
+/// so such a row may skip the minimum image without changing a bit of the pass (the force
+/// pass's lanes, pair_lanes.hpp, and the density rows in sph_fluid.cpp).
+inline bool far_from_periodic_faces(const Box& box, const Vec3 xi, double margin,
+                                    bool wrapped) noexcept {
+  if (!wrapped)
+    return false;
+  for (int k = 0; k < 3; ++k)
+    if (box.periodic(k) && !(xi[k] > margin && xi[k] < box.length()[k] - margin))
+      return false;
+  return true;
+}
+
 /// a_ij for d = x_i - x_j (before the minimum image), u = v_i - v_j,
 /// sum_inv = 1/d_i^2 + 1/d_j^2 and sum_p = P_i/d_i^2 + P_j/d_j^2. Zero beyond the cut-off.
 template <bool Isotropic>

@@ -54,17 +54,22 @@ inline __m512d min_image(__m512d d, __m512d length, __m512d inv_length) noexcept
   return sub(d, mul(length, _mm512_roundscale_pd(mul(d, inv_length), kNearby)));
 }
 
-/// x_i - x_j for the eight j, minimum image; without Wrap the plain difference, which is the
-/// same to the bit for a row that no pair within the cut-off crosses a periodic face of
-/// (far_from_periodic_faces in sph_fluid.cpp).
+/// The minimum image of eight differences; without Wrap the differences themselves, which are
+/// the same to the bit for a row that no pair within the cut-off crosses a periodic face of
+/// (far_from_periodic_faces, fluid_pair_term.hpp).
 template <bool Wrap = true>
-inline Lanes3 separations(const PairLaneConstants& c, const Vec3 xi, const Vec3* x,
-                          const std::uint32_t* idx) noexcept {
-  const Lanes3 d = difference_lanes(xi, x, idx);
+inline Lanes3 minimum_image_lanes(const PairLaneConstants& c, const Lanes3& d) noexcept {
   if constexpr (!Wrap)
     return d;
   return {min_image(d.x, c.length_x, c.inv_length_x), min_image(d.y, c.length_y, c.inv_length_y),
           min_image(d.z, c.length_z, c.inv_length_z)};
+}
+
+/// x_i - x_j for the eight j, minimum image (minimum_image_lanes).
+template <bool Wrap = true>
+inline Lanes3 separations(const PairLaneConstants& c, const Vec3 xi, const Vec3* x,
+                          const std::uint32_t* idx) noexcept {
+  return minimum_image_lanes<Wrap>(c, difference_lanes(xi, x, idx));
 }
 
 /// (a.x b.x + a.y b.y) + a.z b.z (dot in vec3.hpp).
@@ -123,6 +128,11 @@ inline Lanes3 force_lanes(const PairLaneConstants& c, const Vec3 xi, const Vec3 
   return force_terms(c, pair_geometry(c, r), dot(r, u), sums);
 }
 
+/// continuity_pair_term of the eight pairs from their geometry and ru = r_ij . u.
+inline __m512d rate_terms(const PairGeometryLanes& g, const __m512d ru) noexcept {
+  return mul(mul(ru, g.wp), g.inv_r);
+}
+
 /// force_lanes and continuity_pair_term of the same eight pairs, from one gather, one geometry
 /// and one r_ij . u.
 struct ForceAndRateLanes {
@@ -139,7 +149,7 @@ force_and_rate_lanes(const PairLaneConstants& c, const Vec3 xi, const Vec3 vi, c
   const PairSumLanes sums = pair_sum_lanes(inv_di2, p_over_di2, idx, f);
   const PairGeometryLanes g = pair_geometry(c, r);
   const __m512d ru = dot(r, u);
-  return {force_terms(c, g, ru, sums), mul(mul(ru, g.wp), g.inv_r)};
+  return {force_terms(c, g, ru, sums), rate_terms(g, ru)};
 }
 
 /// concentration_pair_term of i and its eight neighbours idx[0..7], given their geometry;

@@ -48,20 +48,6 @@ constexpr std::size_t kChunk = 64;
 // uninterrupted one bit for bit. The j of one row are distinct. Box and kernel are taken by
 // value so that the vectoriser sees their fields as loop invariants.
 
-/// Whether no pair of a particle at \p xi within the cut-off crosses a periodic face of the box:
-/// xi lies farther than the list radius (\p margin) from each, and every position is wrapped
-/// into [0, L) (\p wrapped). Then for every listed j the plain difference x_i - x_j is its
-/// minimum image to the bit, or both lie beyond the cut-off (where W and W' are exactly zero),
-/// so such a row may skip the minimum image without changing a bit of the pass.
-bool far_from_periodic_faces(const Box& box, const Vec3 xi, double margin, bool wrapped) noexcept {
-  if (!wrapped)
-    return false;
-  for (int k = 0; k < 3; ++k)
-    if (box.periodic(k) && !(xi[k] > margin && xi[k] < box.length()[k] - margin))
-      return false;
-  return true;
-}
-
 /// Whether \p p lies in [0, L) in the periodic directions, as Simulation keeps every position;
 /// the passes check it for all in the loop that zeroes their output.
 bool wrapped_into(const Box& box, const Vec3& p) noexcept {
