@@ -5,7 +5,8 @@ fraction of 3 unit beads in a 10 x 5 x 10 box is 4 pi / 500, a Mason number is
 6 pi eta0 a^2 gamma_dot / F0, realisations combine into their mean and sample standard
 deviation, and the rigid-chain law A - s B / ratio fitted to exact co-rotating points returns
 their A and B and predicts the counter-rotating ones, and the shear moment of a lattice at rest
-is 0.8822 at every fluid particle (solvent_moment.py). Run by ctest (label unit); exits non-zero
+is 0.8822 at every fluid particle (solvent_moment.py), and stress parts averaged over the field
+phases that two runs both define are those phases' mean (stress_parts_by_phase.py). Run by ctest (label unit); exits non-zero
 on the first failure."""
 import math
 import os
@@ -99,6 +100,28 @@ def checks(tmp):
     out = run("plot_rheology.py", one, "--output", os.path.join(tmp, "s.png"))
     check("stress parts: not averaged" in out, "stress parts with blocked samples are not averaged")
     os.remove(os.path.join(one, "stress_planes.csv"))
+    # stress_parts_by_phase.py: two runs with the pressure part 0.1 + 0.05 sin 2wt, one of them
+    # blocked (NaN) over the first half of every half turn. Over the phases both define, the
+    # second half, both give 0.1 - 0.1/pi and the wall 0.9 + 0.3 cos 2wt gives 0.9; a plain
+    # mean would give the unblocked run 0.1.
+    for name, blocked in (("pa", True), ("pb", False)):
+        write_run(os.path.join(tmp, name))
+        with open(os.path.join(tmp, name, "stress_planes.csv"), "w") as f:
+            f.write("step,time[T],planes,pressure_part,viscous_part,total\n")
+            for k in range(1601):
+                t = 4 * period * k / 1600
+                if blocked and (OMEGA * t) % math.pi < math.pi / 2:
+                    f.write(f"{k},{t!r},0,nan,nan,nan\n")
+                else:
+                    pr = 0.1 + 0.05 * math.sin(2 * OMEGA * t)
+                    f.write(f"{k},{t!r},16,{pr!r},0.8,{pr + 0.8!r}\n")
+    out = run("stress_parts_by_phase.py", os.path.join(tmp, "pa"), os.path.join(tmp, "pb"))
+    lines = out.splitlines()
+    parts = [[float(w) for w in line.split()[2:9:2]] for line in lines[1:]]
+    want = 0.1 - 0.1 / math.pi
+    check(lines[0].startswith("18 of 36") and all(abs(q[0] - want) < 2e-3 and abs(q[1] - 0.8) < 1e-9
+                                                  and abs(q[3] - 0.9) < 2e-3 for q in parts),
+          f"stress parts over the phases both runs define: {want:.4f}, 0.8, wall 0.9: {out.strip()}")
     out = run("plot_rheology.py", one, "--mark-orientations", "--output", os.path.join(tmp, "m.png"))
     check("vertical" in out and "horizontal" in out, "orientation marks found")
     run("plot_eta_runs.py", one, one, "--periods", "2", "--output", os.path.join(tmp, "e.png"))
