@@ -82,7 +82,13 @@ def config_group(run_dir, key):
     if key == "none" or not os.path.exists(os.path.join(run_dir, "config.resolved.toml")):
         return None
     value = config_value(read_config(run_dir), key, run_dir, default=None)
-    return None if value is None else str(value)
+    return None if value is None else group_text(value)
+
+
+def group_text(value):
+    """A --by value as the legend shows it: floats to four significant digits (0.3333, not
+    0.3333333333333333), so that a summary's column and a config's value read alike."""
+    return f"{value:.4g}" if isinstance(value, float) else str(value)
 
 
 def rows_of(sweep_dir, s, args):
@@ -103,7 +109,7 @@ def rows_of(sweep_dir, s, args):
         x = number(s[args.x][k]) if args.x in s else from_config(run_dir, args.x)
         if math.isnan(x):
             fail(f"{sweep_dir}/summary.csv: {args.x} of {name} is not a number")
-        group = s[args.by][k] if args.by in s else config_group(run_dir, args.by)
+        group = group_text(s[args.by][k]) if args.by in s else config_group(run_dir, args.by)
         out.append((x, group, eta, number(s["eta_over_eta0_error"][k]),
                     int(number(s["broken"][k]) == 1), run_dir, finished))
     return out, left_out
@@ -270,7 +276,7 @@ def main():
     ax.set_xlabel(args.xlabel or XLABELS.get(args.x, args.x))
     ax.set_ylabel(r"$\langle\eta\rangle/\eta_0$")
     if groups != [None] or args.martin_anderson or args.phi or args.rigid_chain is not None:
-        ax.legend(fontsize=8)
+        ax.legend(fontsize=8, title=by or None, title_fontsize=8)
     save(fig, args.output, os.path.join(args.sweep_dir[0], "sweep.png"))
 
 
