@@ -6,8 +6,8 @@ fraction of 3 unit beads in a 10 x 5 x 10 box is 4 pi / 500, a Mason number is
 deviation, and the rigid-chain law A - s B / ratio fitted to exact co-rotating points returns
 their A and B and predicts the counter-rotating ones, and the shear moment of a lattice at rest
 is 0.8822 at every fluid particle (solvent_moment.py), and stress parts averaged over the field
-phases that two runs both define are those phases' mean (stress_parts_by_phase.py). Run by ctest (label unit); exits non-zero
-on the first failure."""
+phases that two runs both define are those phases' mean (stress_parts_by_phase.py). Run by
+ctest (label unit); exits non-zero on the first failure."""
 import math
 import os
 import subprocess
@@ -119,9 +119,11 @@ def checks(tmp):
     lines = out.splitlines()
     parts = [[float(w) for w in line.split()[2:9:2]] for line in lines[1:]]
     want = 0.1 - 0.1 / math.pi
-    check(lines[0].startswith("18 of 36") and all(abs(q[0] - want) < 2e-3 and abs(q[1] - 0.8) < 1e-9
-                                                  and abs(q[3] - 0.9) < 2e-3 for q in parts),
-          f"stress parts over the phases both runs define: {want:.4f}, 0.8, wall 0.9: {out.strip()}")
+    agree = all(abs(q[0] - want) < 2e-3 and abs(q[1] - 0.8) < 1e-9 and abs(q[3] - 0.9) < 2e-3
+                for q in parts)
+    check(lines[0].startswith("18 of 36") and len(parts) == 2 and agree,
+          f"stress parts over the phases both runs define: {want:.4f}, 0.8, wall 0.9: "
+          f"{out.strip()}")
     out = run("plot_rheology.py", one, "--mark-orientations", "--output", os.path.join(tmp, "m.png"))
     check("vertical" in out and "horizontal" in out, "orientation marks found")
     run("plot_eta_runs.py", one, one, "--periods", "2", "--output", os.path.join(tmp, "e.png"))
