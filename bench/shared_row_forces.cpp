@@ -180,10 +180,8 @@ void SharedRowForces::compute(std::span<const Vec3> xs, std::span<const Vec3> vs
   std::fill(as.begin(), as.end(), Vec3{});
   std::fill(rates.begin(), rates.end(), 0.0);
   // As the list's pass: a row may skip the minimum image only while every position is wrapped.
-  const Vec3 l = c_.box.length();
-  const bool wrapped = std::all_of(xs.begin(), xs.end(), [&](const Vec3& p) {
-    return p.x >= 0.0 && p.x < l.x && p.y >= 0.0 && p.y < l.y && p.z >= 0.0 && p.z < l.z;
-  });
+  const bool wrapped =
+      std::all_of(xs.begin(), xs.end(), [&](const Vec3& p) { return wrapped_into(c_.box, p); });
   switch (group_) {
   case 0:
     compute_groups<1, true>(xs.data(), vs.data(), fs.data(), as.data(), rates.data(), wrapped);

@@ -28,6 +28,16 @@ struct FluidPairConstants {
   double isotropy; ///< w of the viscous weight 1 + w K4(e_ij)
 };
 
+/// Whether \p p lies in [0, L) in the periodic directions, as Simulation keeps every position;
+/// the passes check it for all in the loop that zeroes their output (the `wrapped` of
+/// far_from_periodic_faces).
+inline bool wrapped_into(const Box& box, const Vec3& p) noexcept {
+  const Vec3& l = box.length();
+  return (!box.periodic(0) || (p.x >= 0.0 && p.x < l.x)) &&
+         (!box.periodic(1) || (p.y >= 0.0 && p.y < l.y)) &&
+         (!box.periodic(2) || (p.z >= 0.0 && p.z < l.z));
+}
+
 /// Whether no pair of a particle at \p xi within the cut-off crosses a periodic face of the box:
 /// xi lies farther than the list radius (\p margin) from each, and every position is wrapped
 /// into [0, L) (\p wrapped). Then for every listed j the plain difference x_i - x_j is its

@@ -48,15 +48,6 @@ constexpr std::size_t kChunk = 64;
 // uninterrupted one bit for bit. The j of one row are distinct. Box and kernel are taken by
 // value so that the vectoriser sees their fields as loop invariants.
 
-/// Whether \p p lies in [0, L) in the periodic directions, as Simulation keeps every position;
-/// the passes check it for all in the loop that zeroes their output.
-bool wrapped_into(const Box& box, const Vec3& p) noexcept {
-  const Vec3& l = box.length();
-  return (!box.periodic(0) || (p.x >= 0.0 && p.x < l.x)) &&
-         (!box.periodic(1) || (p.y >= 0.0 && p.y < l.y)) &&
-         (!box.periodic(2) || (p.z >= 0.0 && p.z < l.z));
-}
-
 /// sum_j W(r_ij) over row i; each W is also added to out[j]. Without Wrap the separations skip
 /// the minimum image (far_from_periodic_faces).
 template <bool Wrap>
