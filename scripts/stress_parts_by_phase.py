@@ -27,7 +27,7 @@ from magsph_csv import columns, config_value, fail, field_omega, read_config, re
 
 
 def binned(run_dir, start, end, bins):
-    """Per phase bin: lists of (pressure, viscous, total, wall eta) of the defined samples."""
+    """Per phase bin: lists of (pressure, viscous, wall eta) of the defined samples."""
     omega = field_omega(run_dir)
     if omega is None:
         fail(f"{run_dir}: no rotating or oscillating field (magnetics.omega)")
@@ -43,7 +43,7 @@ def binned(run_dir, start, end, bins):
         if not (start < tk <= end) or not math.isfinite(pressure[k]) or step[k] not in wall:
             continue
         b = min(int((omega * tk + phase) % math.pi / math.pi * bins), bins - 1)
-        out[b].append((pressure[k], viscous[k], pressure[k] + viscous[k], wall[step[k]]))
+        out[b].append((pressure[k], viscous[k], wall[step[k]]))
     return out
 
 
@@ -68,10 +68,10 @@ def main():
         fail("no phase bin holds a defined sample in every run")
     print(f"{len(common)} of {args.bins} phase bins defined in every run, after t = {transient:g}")
     for run in args.runs:
-        means = [sum(sum(x[j] for x in data[run][b]) / len(data[run][b]) for b in common)
-                 / len(common) for j in range(4)]
-        print(f"{run}: pressure {means[0]:.4f} viscous {means[1]:.4f} sum {means[2]:.4f} "
-              f"wall {means[3]:.4f} [eta0 gamma_dot]")
+        pressure, viscous, wall = (sum(sum(x[j] for x in data[run][b]) / len(data[run][b])
+                                       for b in common) / len(common) for j in range(3))
+        print(f"{run}: pressure {pressure:.4f} viscous {viscous:.4f} sum {pressure + viscous:.4f} "
+              f"wall {wall:.4f} [eta0 gamma_dot]")
 
 
 if __name__ == "__main__":

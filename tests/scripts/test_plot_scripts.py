@@ -80,23 +80,26 @@ def checks(tmp):
           f"half-period average with 1.5 periods after the transient: {out.strip()}")
     # The stress parts of stress_planes.csv: viscous 0.8 + 0.1 cos 2wt, pressure 0.1, averaged
     # over the same whole periods; a NaN (every plane blocked) in the window stops the average.
-    def write_planes(nan_every):
-        with open(os.path.join(one, "stress_planes.csv"), "w") as f:
+    def write_planes(run_dir, blocked, pressure, viscous):
+        """stress_planes.csv at write_run's samples: NaN where blocked(k, t), else the parts."""
+        with open(os.path.join(run_dir, "stress_planes.csv"), "w") as f:
             f.write("step,time[T],planes,pressure_part,viscous_part,total\n")
-            period = 2 * math.pi / OMEGA
             for k in range(1601):
                 t = 4 * period * k / 1600
-                if nan_every and k % nan_every == 4:
+                if blocked(k, t):
                     f.write(f"{k},{t!r},0,nan,nan,nan\n")
                 else:
-                    v = 0.8 + 0.1 * math.cos(2 * OMEGA * t)
-                    f.write(f"{k},{t!r},16,0.1,{v!r},{v + 0.1!r}\n")
-    write_planes(0)
+                    p, v = pressure(t), viscous(t)
+                    f.write(f"{k},{t!r},16,{p!r},{v!r},{p + v!r}\n")
+    def write_one(nan_every):
+        write_planes(one, lambda k, t: nan_every and k % nan_every == 4, lambda t: 0.1,
+                     lambda t: 0.8 + 0.1 * math.cos(2 * OMEGA * t))
+    write_one(0)
     out = run("plot_rheology.py", one, "--output", os.path.join(tmp, "s.png"))
     words = out.split("stress parts: viscous ")[1].split()
     check(abs(float(words[0]) - 0.8) < 1e-3 and abs(float(words[4]) - 0.1) < 1e-4,
           "stress parts averaged over whole periods: " + out.splitlines()[1])
-    write_planes(9)
+    write_one(9)
     out = run("plot_rheology.py", one, "--output", os.path.join(tmp, "s.png"))
     check("stress parts: not averaged" in out, "stress parts with blocked samples are not averaged")
     os.remove(os.path.join(one, "stress_planes.csv"))
@@ -106,15 +109,9 @@ def checks(tmp):
     # mean would give the unblocked run 0.1.
     for name, blocked in (("pa", True), ("pb", False)):
         write_run(os.path.join(tmp, name))
-        with open(os.path.join(tmp, name, "stress_planes.csv"), "w") as f:
-            f.write("step,time[T],planes,pressure_part,viscous_part,total\n")
-            for k in range(1601):
-                t = 4 * period * k / 1600
-                if blocked and (OMEGA * t) % math.pi < math.pi / 2:
-                    f.write(f"{k},{t!r},0,nan,nan,nan\n")
-                else:
-                    pr = 0.1 + 0.05 * math.sin(2 * OMEGA * t)
-                    f.write(f"{k},{t!r},16,{pr!r},0.8,{pr + 0.8!r}\n")
+        write_planes(os.path.join(tmp, name),
+                     lambda k, t, b=blocked: b and (OMEGA * t) % math.pi < math.pi / 2,
+                     lambda t: 0.1 + 0.05 * math.sin(2 * OMEGA * t), lambda t: 0.8)
     out = run("stress_parts_by_phase.py", os.path.join(tmp, "pa"), os.path.join(tmp, "pb"))
     lines = out.splitlines()
     parts = [[float(w) for w in line.split()[2:9:2]] for line in lines[1:]]
