@@ -45,11 +45,13 @@ int run_cli(const std::string& args) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
-TEST(KillResume, SigkillDuringARunLosesNothingWritten) {
+/// Runs \p config uninterrupted, then again killed with SIGKILL once a second checkpoint exists
+/// (so a previous one is kept), resumes the killed run and compares the series.
+void expect_kill_and_resume_lose_nothing(const std::string& config) {
   const magsph::testing_support::TempDir temp;
   const fs::path& root = temp.path();
   const std::string cfg = (root / "case.toml").string();
-  std::ofstream(cfg) << kCase;
+  std::ofstream(cfg) << config;
   ASSERT_EQ(run_cli("run " + cfg + " -o " + (root / "full").string()), 0);
 
   const pid_t pid = fork();
@@ -59,7 +61,6 @@ TEST(KillResume, SigkillDuringARunLosesNothingWritten) {
     execl(MAGSPH_CLI_PATH, MAGSPH_CLI_PATH, "run", cfg.c_str(), "-o", out.c_str(), (char*)nullptr);
     _exit(127);
   }
-  // Kill it once a second checkpoint exists (so a previous one is kept), mid-run.
   const fs::path prev = root / "killed" / "checkpoint.prev.h5";
   for (int k = 0; k < 3000 && !fs::exists(prev); ++k)
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
@@ -70,6 +71,20 @@ TEST(KillResume, SigkillDuringARunLosesNothingWritten) {
   ASSERT_EQ(run_cli("run --resume " + (root / "killed").string()), 0);
   for (const char* f : {"series.csv", "profile.csv", "stress_planes.csv"})
     EXPECT_EQ(read_text(root / "full" / f), read_text(root / "killed" / f)) << f;
+}
+
+TEST(KillResume, SigkillDuringARunLosesNothingWritten) {
+  expect_kill_and_resume_lose_nothing(kCase);
+}
+
+TEST(KillResume, CheckpointsOnTheClockAloneResumeToTheSameSeries) {
+  // No checkpoint on the step schedule: the two the kill waits for can only come from the
+  // clock (every 12 ms of wall time), at whatever steps the run had reached.
+  std::string config = kCase;
+  const std::string every = "checkpoint_every = 100\n";
+  config.replace(config.find(every), every.size(),
+                 "checkpoint_every = 0\ncheckpoint_minutes = 0.0002\n");
+  expect_kill_and_resume_lose_nothing(config);
 }
 
 } // namespace

@@ -250,6 +250,8 @@ SimulationParams read_params(ConfigReader& reader) {
   p.output.progress_seconds = output.get("progress_seconds", p.output.progress_seconds, positive());
   p.output.checkpoint_every =
       output.get("checkpoint_every", p.output.checkpoint_every, non_negative());
+  p.output.checkpoint_minutes =
+      output.get("checkpoint_minutes", p.output.checkpoint_minutes, non_negative());
   p.output.snapshot_every = output.get("snapshot_every", p.output.snapshot_every, non_negative());
   p.output.snapshot_compression =
       output.get("snapshot_compression", p.output.snapshot_compression, in_range(0, 9));
@@ -417,6 +419,8 @@ std::string to_toml(const SimulationParams& p) {
   w.key("progress_seconds", p.output.progress_seconds, "wall seconds between progress lines");
   w.key("checkpoint_every", std::to_string(p.output.checkpoint_every),
         "steps between checkpoints; 0 = only at the end");
+  w.key("checkpoint_minutes", p.output.checkpoint_minutes,
+        "wall minutes after which a checkpoint is written anyway; 0 = off");
   w.key("snapshot_every", std::to_string(p.output.snapshot_every),
         "steps between HDF5 snapshots; 0 = none");
   {

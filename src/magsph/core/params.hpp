@@ -196,7 +196,10 @@ struct OutputParams {
   int stress_planes = 16;
   double progress_seconds = 5.0;         ///< wall seconds between progress lines on stderr
   std::int64_t checkpoint_every = 10000; ///< steps between checkpoints (0: only at the end)
-  std::int64_t snapshot_every = 0;       ///< steps between HDF5 snapshots (0: none)
+  /// Wall-clock minutes after which a checkpoint is written whatever the step (0: none on the
+  /// clock): what a run killed without warning loses, whatever its rate.
+  double checkpoint_minutes = 15.0;
+  std::int64_t snapshot_every = 0; ///< steps between HDF5 snapshots (0: none)
   /// Particle fields in each snapshot (position is always written): any of "velocity",
   /// "density", "pressure", "kind", "surface".
   std::vector<std::string> snapshot_fields{"velocity", "density", "pressure", "kind", "surface"};

@@ -187,6 +187,7 @@ JobResult run_job(const JobOptions& o) {
   opts.every = params.output.every;
   opts.sample_at_start = !resume_step.has_value();
   opts.checkpoint_every = params.output.checkpoint_every;
+  opts.checkpoint_seconds = 60.0 * params.output.checkpoint_minutes;
   opts.checkpoint = [&](const Simulation& s) {
     write_checkpoint(s, dir.string(), config_text);
     write_text(dir / "run.toml", record.text()); // the wall time so far, should the run be killed

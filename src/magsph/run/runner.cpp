@@ -20,6 +20,7 @@ RunSummary run(Simulation& sim, std::vector<std::unique_ptr<Sampler>>& samplers,
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
   auto last_report = start;
+  auto last_checkpoint = start;
   const double particles = static_cast<double>(sim.particles().size());
   const std::int64_t first_step = sim.step_index();
   RunSummary summary;
@@ -61,10 +62,15 @@ RunSummary run(Simulation& sim, std::vector<std::unique_ptr<Sampler>>& samplers,
     const std::int64_t step = sim.step_index();
     if (step % options.every == 0 || step == options.end_step)
       sample_all();
-    if (options.checkpoint && options.checkpoint_every > 0 &&
-        step % options.checkpoint_every == 0 && step != options.end_step)
+    auto now = Clock::now();
+    const bool scheduled = options.checkpoint_every > 0 && step % options.checkpoint_every == 0;
+    const bool overdue =
+        options.checkpoint_seconds > 0.0 &&
+        std::chrono::duration<double>(now - last_checkpoint).count() >= options.checkpoint_seconds;
+    if (options.checkpoint && (scheduled || overdue) && step != options.end_step) {
       options.checkpoint(sim);
-    const auto now = Clock::now();
+      now = last_checkpoint = Clock::now();
+    }
     if (std::chrono::duration<double>(now - last_report).count() >= options.progress_seconds) {
       report(false);
       last_report = now;

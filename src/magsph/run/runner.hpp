@@ -1,7 +1,8 @@
 #pragma once
 /// \file runner.hpp
 /// Drives a simulation up to a step, calls the samplers on their schedule (every `every`
-/// steps of the global step count, and at the last step), writes checkpoints on theirs, and
+/// steps of the global step count, and at the last step), writes checkpoints on theirs and
+/// whenever `checkpoint_seconds` of wall time have passed since the last one, and
 /// shows progress (rate and ETA) on a stream: one rewritten line on a terminal, plain periodic
 /// lines otherwise. A stop request (signal) ends the run after the current step without an
 /// off-schedule sample, so that a resumed run continues the series exactly.
@@ -24,6 +25,7 @@ struct RunOptions {
   std::int64_t every = 100;          ///< steps between samples
   bool sample_at_start = true;       ///< false when resuming (the row exists already)
   std::int64_t checkpoint_every = 0; ///< steps between checkpoints; 0: none on a schedule
+  double checkpoint_seconds = 0.0;   ///< wall seconds since the last one that force one; 0: never
   std::function<void(const Simulation&)> checkpoint; ///< writes one checkpoint
   double progress_seconds = 5.0;                     ///< wall seconds between progress reports
   std::ostream* progress = nullptr;                  ///< where progress goes; nullptr: silent

@@ -57,6 +57,8 @@ void expect_same(const SimulationParams& a, const SimulationParams& b) {
   EXPECT_EQ(a.output.profile_bins, b.output.profile_bins);
   EXPECT_EQ(a.output.stress_planes, b.output.stress_planes);
   EXPECT_EQ(a.output.progress_seconds, b.output.progress_seconds);
+  EXPECT_EQ(a.output.checkpoint_every, b.output.checkpoint_every);
+  EXPECT_EQ(a.output.checkpoint_minutes, b.output.checkpoint_minutes);
   EXPECT_EQ(a.threads, b.threads);
 }
 
@@ -97,6 +99,8 @@ TEST(ConfigLoader, FullConfigRoundTripsThroughToToml) {
   p.output.profile_bins = 32;
   p.output.stress_planes = 0;
   p.output.progress_seconds = 2.5;
+  p.output.checkpoint_every = 0;
+  p.output.checkpoint_minutes = 0.1 + 0.7; // 0.7999999999999999 must survive exactly
   p.threads = 4;
 
   const std::string text = to_toml(p);
@@ -187,6 +191,7 @@ TEST(ConfigLoader, OutOfRangeValuesReportTheValueReceived) {
                                           "100001)"},
       {"[output]\nstress_planes = -1", "output.stress_planes: must be in [0, 1000] (got -1)"},
       {"[output]\nprogress_seconds = 0", "output.progress_seconds: must be > 0 (got 0)"},
+      {"[output]\ncheckpoint_minutes = -1", "output.checkpoint_minutes: must be >= 0 (got -1)"},
       {"[run]\nthreads = -1", "run.threads: must be >= 0 (got -1)"},
   };
   for (const auto& [text, expected] : cases) {
