@@ -100,8 +100,9 @@ TEST_F(CliTest, BenchChainRefusesTheFluidCasesOptions) {
 TEST_F(CliTest, CheckPrintsTheDerivedQuantities) {
   const Result r = run_cli("check " + write("ok.toml", kSmallCase));
   EXPECT_EQ(r.code, 0) << r.output;
-  for (const char* what : {"fluid particles", "sound speed c_s", "limited by: viscous", "steps",
-                           "estimated run time", "Reynolds number"})
+  for (const char* what :
+       {"fluid particles", "sound speed c_s", "limited by: viscous", "steps", "estimated run time",
+        "Reynolds number", "every 10000 steps and every 15 wall minutes; at the end"})
     EXPECT_NE(r.output.find(what), std::string::npos) << what << "\n" << r.output;
 }
 
