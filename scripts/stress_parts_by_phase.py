@@ -15,9 +15,11 @@ the same steps), all in units of eta0 gamma_dot. Each bin counts once, whatever 
 samples.
 
   /usr/bin/python3 scripts/stress_parts_by_phase.py RUN [RUN ...] [--transient T] [--end T]
-                                                    [--bins N]
+                                                    [--periods] [--bins N]
 
---transient defaults to one field period of the first run; --end to the last sample.
+--transient defaults to one field period of each run; --end to the last sample. With
+--periods both are counted in field periods of each run, so that runs of different field
+periods (a slower shear at the same gamma_dot/omega_H) are compared over the same shear strain.
 """
 import argparse
 import math
@@ -52,26 +54,35 @@ def main():
     p.add_argument("runs", nargs="+", help="run directories")
     p.add_argument("--transient", type=float, help="[T] discarded from the start")
     p.add_argument("--end", type=float, default=math.inf, help="[T] last time taken")
+    p.add_argument("--periods", action="store_true",
+                   help="--transient and --end in field periods of each run")
     p.add_argument("--bins", type=int, default=36, help="phase bins over half a period")
     args = p.parse_args()
     if args.bins < 1:
         fail("--bins must be at least 1")
-    transient = args.transient
-    if transient is None:
-        omega = field_omega(args.runs[0])
+    windows = {}
+    for run in args.runs:
+        omega = field_omega(run)
         if omega is None:
-            fail(f"{args.runs[0]}: no field period to take the transient from; give --transient")
-        transient = 2 * math.pi / omega
-    data = {run: binned(run, transient, args.end, args.bins) for run in args.runs}
+            fail(f"{run}: no rotating or oscillating field (magnetics.omega)")
+        period = 2 * math.pi / omega
+        if args.periods or args.transient is None:
+            start = (1.0 if args.transient is None else args.transient) * period
+        else:
+            start = args.transient
+        end = args.end * period if args.periods and math.isfinite(args.end) else args.end
+        windows[run] = (start, end)
+    data = {run: binned(run, *windows[run], args.bins) for run in args.runs}
     common = [b for b in range(args.bins) if all(data[run][b] for run in args.runs)]
     if not common:
         fail("no phase bin holds a defined sample in every run")
-    print(f"{len(common)} of {args.bins} phase bins defined in every run, after t = {transient:g}")
+    print(f"{len(common)} of {args.bins} phase bins defined in every run")
     for run in args.runs:
         pressure, viscous, wall = (sum(sum(x[j] for x in data[run][b]) / len(data[run][b])
                                        for b in common) / len(common) for j in range(3))
+        start, end = windows[run]
         print(f"{run}: pressure {pressure:.4f} viscous {viscous:.4f} sum {pressure + viscous:.4f} "
-              f"wall {wall:.4f} [eta0 gamma_dot]")
+              f"wall {wall:.4f} [eta0 gamma_dot], t in ({start:g}, {end:g}]")
 
 
 if __name__ == "__main__":

@@ -18,15 +18,15 @@ SCRIPTS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "
 OMEGA, SHEAR, F0, ETA0 = 0.004, 0.002, 4.0, 0.5
 
 
-def write_run(d, ly=5.0, chains=1, mean=0.9):
+def write_run(d, ly=5.0, chains=1, mean=0.9, omega=OMEGA):
     os.makedirs(d)
     beads = "".join(f"\n[[beads.bead]]\ncenter = [{3.0 + 2.004 * b}, {ly / 2}, {3.0 + 3 * c}]\n"
                     f"radius = 1.0\nchain = {c}\n" for c in range(chains) for b in range(3))
     with open(os.path.join(d, "config.resolved.toml"), "w") as f:
         f.write(f"[box]\nkind = \"walls\"\nlx = 10.0\nly = {ly}\nlz = 10.0\n[fluid]\neta0 = {ETA0}\n"
                 f"[flow]\nshear_rate = {SHEAR}\n[magnetics]\nfield = \"rotating\"\nf0 = {F0}\n"
-                f"omega = {OMEGA}\n{beads}")
-    period = 2 * math.pi / OMEGA
+                f"omega = {omega}\n{beads}")
+    period = 2 * math.pi / omega
     n = 4 * 400
     with open(os.path.join(d, "series.csv"), "w") as s, open(os.path.join(d, "chains.csv"), "w") as c:
         s.write("step,time[T],eta_over_eta0\n")
@@ -34,8 +34,8 @@ def write_run(d, ly=5.0, chains=1, mean=0.9):
                 "largest_gap[L],broken,cx[L],cy[L],cz[L],clusters\n")
         for k in range(n + 1):
             t = 4 * period * k / n
-            s.write(f"{k},{t!r},{mean + 0.3 * math.cos(2 * OMEGA * t)!r}\n")
-            c.write(f"{k},{t!r},0,{OMEGA * t - 0.2},{OMEGA * t},0.2,4.0,0.004,0,5,{ly / 2},5,1\n")
+            s.write(f"{k},{t!r},{mean + 0.3 * math.cos(2 * omega * t)!r}\n")
+            c.write(f"{k},{t!r},0,{omega * t - 0.2},{omega * t},0.2,4.0,0.004,0,5,{ly / 2},5,1\n")
 
 
 def run(*args):
@@ -80,12 +80,12 @@ def checks(tmp):
           f"half-period average with 1.5 periods after the transient: {out.strip()}")
     # The stress parts of stress_planes.csv: viscous 0.8 + 0.1 cos 2wt, pressure 0.1, averaged
     # over the same whole periods; a NaN (every plane blocked) in the window stops the average.
-    def write_planes(run_dir, blocked, pressure, viscous):
+    def write_planes(run_dir, blocked, pressure, viscous, omega=OMEGA):
         """stress_planes.csv at write_run's samples: NaN where blocked(k, t), else the parts."""
         with open(os.path.join(run_dir, "stress_planes.csv"), "w") as f:
             f.write("step,time[T],planes,pressure_part,viscous_part,total\n")
             for k in range(1601):
-                t = 4 * period * k / 1600
+                t = 4 * (2 * math.pi / omega) * k / 1600
                 if blocked(k, t):
                     f.write(f"{k},{t!r},0,nan,nan,nan\n")
                 else:
@@ -121,6 +121,18 @@ def checks(tmp):
     check(lines[0].startswith("18 of 36") and len(parts) == 2 and agree,
           f"stress parts over the phases both runs define: {want:.4f}, 0.8, wall 0.9: "
           f"{out.strip()}")
+    # A run with twice the field period, whose pressure part is 0.5 over its own first period
+    # and 0.1 after: the default transient is one period of each run, so it gives 0.1 (with the
+    # first run's period as its transient it would give about 0.16); with --periods, a
+    # transient of 2 periods of each run gives 0.1 too.
+    slow = os.path.join(tmp, "pc")
+    write_run(slow, omega=OMEGA / 2)
+    write_planes(slow, lambda k, t: False, lambda t: 0.5 if t < 4 * math.pi / OMEGA else 0.1,
+                 lambda t: 0.8, omega=OMEGA / 2)
+    for extra in ([], ["--periods", "--transient", "2"]):
+        out = run("stress_parts_by_phase.py", os.path.join(tmp, "pb"), slow, *extra)
+        got = float(out.splitlines()[2].split()[2])
+        check(abs(got - 0.1) < 1e-9, f"transient in periods of each run {extra}: {out.strip()}")
     out = run("plot_rheology.py", one, "--mark-orientations", "--output", os.path.join(tmp, "m.png"))
     check("vertical" in out and "horizontal" in out, "orientation marks found")
     run("plot_eta_runs.py", one, one, "--periods", "2", "--output", os.path.join(tmp, "e.png"))
