@@ -28,11 +28,8 @@ import os
 from magsph_csv import columns, config_value, fail, field_omega, read_config, read_table
 
 
-def binned(run_dir, start, end, bins):
+def binned(run_dir, omega, start, end, bins):
     """Per phase bin: lists of (pressure, viscous, wall eta) of the defined samples."""
-    omega = field_omega(run_dir)
-    if omega is None:
-        fail(f"{run_dir}: no rotating or oscillating field (magnetics.omega)")
     phase = float(config_value(read_config(run_dir), "magnetics.phase", run_dir, 0.0))
     planes_path = os.path.join(run_dir, "stress_planes.csv")
     series_path = os.path.join(run_dir, "series.csv")
@@ -60,11 +57,12 @@ def main():
     args = p.parse_args()
     if args.bins < 1:
         fail("--bins must be at least 1")
-    windows = {}
+    omegas, windows = {}, {}
     for run in args.runs:
         omega = field_omega(run)
         if omega is None:
             fail(f"{run}: no rotating or oscillating field (magnetics.omega)")
+        omegas[run] = omega
         period = 2 * math.pi / omega
         if args.periods or args.transient is None:
             start = (1.0 if args.transient is None else args.transient) * period
@@ -72,7 +70,7 @@ def main():
             start = args.transient
         end = args.end * period if args.periods and math.isfinite(args.end) else args.end
         windows[run] = (start, end)
-    data = {run: binned(run, *windows[run], args.bins) for run in args.runs}
+    data = {run: binned(run, omegas[run], *windows[run], args.bins) for run in args.runs}
     common = [b for b in range(args.bins) if all(data[run][b] for run in args.runs)]
     if not common:
         fail("no phase bin holds a defined sample in every run")

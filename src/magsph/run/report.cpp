@@ -164,15 +164,13 @@ std::string describe(const SimulationParams& p, const DerivedQuantities& q, int 
                    format_duration(left / (kNominalRatePerThread * threads)), kNominalRatePerThread,
                    from_step > 0 ? fmt::format(", from step {}", from_step) : ""));
   const OutputParams& out = p.output;
-  const std::string by_steps =
-      out.checkpoint_every > 0 ? fmt::format("every {} steps", out.checkpoint_every) : "";
-  const std::string by_clock =
-      out.checkpoint_minutes > 0.0
-          ? fmt::format("every {} wall minutes", num(out.checkpoint_minutes))
-          : "";
-  line("checkpoints", fmt::format("{}{}{}at the end and on SIGINT/SIGTERM", by_steps,
-                                  by_steps.empty() || by_clock.empty() ? "" : " and ",
-                                  by_clock + (by_steps.empty() && by_clock.empty() ? "" : "; ")));
+  std::string when;
+  if (out.checkpoint_every > 0)
+    when = fmt::format("every {} steps", out.checkpoint_every);
+  if (out.checkpoint_minutes > 0.0)
+    when += fmt::format("{}every {} wall minutes", when.empty() ? "" : " and ",
+                        num(out.checkpoint_minutes));
+  line("checkpoints", (when.empty() ? "" : when + "; ") + "at the end and on SIGINT/SIGTERM");
   return s;
 }
 
