@@ -91,6 +91,12 @@ def group_text(value):
     return f"{value:.4g}" if isinstance(value, float) else str(value)
 
 
+def group_order(group):
+    """Curves in numeric order where the groups are numbers, else in text order."""
+    value = number(group)
+    return (0, value, "") if not math.isnan(value) else (1, 0.0, str(group))
+
+
 def rows_of(sweep_dir, s, args):
     """(x, group, eta, error, broken, run directory, finished) of every row of one sweep with an
     average, x and group from the summary's columns or, for keys the sweep did not vary, the
@@ -188,7 +194,8 @@ def main():
     ap.add_argument("--x", default="magnetics.groups.ratio",
                     help="abscissa: a column, phi, mason, chains, or a dotted config key")
     ap.add_argument("--by", default="magnetics.sense",
-                    help="column that separates the curves (a name that is no column: one curve)")
+                    help="column that separates the curves, numbers to four digits in numeric "
+                    "order (a name that is no column: one curve)")
     ap.add_argument("--xlabel", help="abscissa label (default: from --x)")
     ap.add_argument("--log", action="store_true", help="log-log axes")
     ap.add_argument("--realisations", action="store_true",
@@ -222,7 +229,7 @@ def main():
     if not rows:
         fail(f"no row of {', '.join(args.sweep_dir)} has an eta/eta0 average of a completed run yet"
              + (" (--unfinished: of the runs so far)" if left_out else ""))
-    groups = sorted(set(r[1] for r in rows), key=str)
+    groups = sorted(set(r[1] for r in rows), key=group_order)
     fig, ax = plt.subplots(figsize=(6, 4))
     by = args.by if groups != [None] else ""
     w = max(10, len(by))

@@ -210,6 +210,21 @@ def checks(tmp):
     line = [l for l in out.split("\n") if "1.2000" in l]
     check(len(line) == 1 and line[0].split()[1] == "2" and line[0].split()[-1] == "1",
           "realisations with --unfinished: N = 2, mean 1.2, one of them unfinished")
+    # --by a numeric column: one curve per value to four digits (two runs of one field period
+    # that differ in the seventh digit share a curve), the curves in numeric order (as text
+    # 1.303e+04 would come before 1629).
+    rates = os.path.join(tmp, "rates")
+    os.makedirs(rates)
+    with open(os.path.join(rates, "summary.csv"), "w") as f:
+        f.write("index,name,magnetics.groups.ratio,eta_over_eta0_mean,eta_over_eta0_error,"
+                "broken,field_period[T],status\n")
+        for k, (r, period, eta) in enumerate([(1.0, 13028.82, 1.24), (1.0, 1628.600, 1.10),
+                                              (2.0, 1628.601, 1.19), (1.0, 3257.2, 1.13)]):
+            f.write(f"{k},run{k},{r},{eta},0.01,0,{period},completed\n")
+    out = run("plot_sweep.py", rates, "--by", "field_period", "--output", os.path.join(tmp, "f.png"))
+    order = [l.split()[1] for l in out.split("\n")[1:] if len(l.split()) == 5]
+    check(order == ["1629", "1629", "3257", "1.303e+04"],
+          f"--by field_period: three curves in numeric order: {order}")
 
     # solvent_moment.py on a checkpoint of the lattice at rest between walls: every fluid
     # particle's shear moment is the lattice's, 0.882 (lattice_shear_moment(1, false)), and the
