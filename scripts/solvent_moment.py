@@ -70,25 +70,34 @@ def load(path):
     return x / dx, lengths / dx, periodic, fluid
 
 
+def sphere_chunks(x, lengths, periodic, rows_order, cand_order, chunk=256):
+    """Chunks of the particles rows_order against the candidates cand_order (both sorted by z)
+    that can lie within the cut-off of them (all of cand_order if z is periodic, else the slab
+    of the chunk's z range), with the minimum-image separations x_i - x_j in lattice units
+    (cut-off 3): yields (start, rows, cand, r)."""
+    zs = x[cand_order, 2]
+    for start in range(0, len(rows_order), chunk):
+        rows = rows_order[start:start + chunk]
+        if periodic[2]:
+            cand = cand_order
+        else:
+            lo = np.searchsorted(zs, x[rows, 2].min() - 3.0)
+            hi = np.searchsorted(zs, x[rows, 2].max() + 3.0, side="right")
+            cand = cand_order[lo:hi]
+        r = x[rows, None, :] - x[None, cand, :]
+        for a in range(3):
+            if periodic[a]:
+                r[..., a] -= lengths[a] * np.round(r[..., a] / lengths[a])
+        yield start, rows, cand, r
+
+
 def moments(x, lengths, periodic, fluid, chunk=256):
     """S_i for the fluid particles (lattice units, h = 1, cut-off 3)."""
     idx = np.where(fluid)[0]
     idx = idx[np.argsort(x[idx, 2], kind="stable")]  # chunks of nearby z
     order = np.argsort(x[:, 2], kind="stable")
-    zs = x[order, 2]
     out = np.empty(len(idx))
-    for start in range(0, len(idx), chunk):
-        rows = idx[start:start + chunk]
-        if periodic[2]:
-            cand = order
-        else:  # only the slab within the cut-off of the chunk's z range
-            lo = np.searchsorted(zs, x[rows, 2].min() - 3.0)
-            hi = np.searchsorted(zs, x[rows, 2].max() + 3.0, side="right")
-            cand = order[lo:hi]
-        r = x[rows, None, :] - x[None, cand, :]
-        for a in range(3):
-            if periodic[a]:
-                r[..., a] -= lengths[a] * np.round(r[..., a] / lengths[a])
+    for start, rows, _, r in sphere_chunks(x, lengths, periodic, idx, order, chunk):
         d = np.sqrt(np.einsum("ijk,ijk->ij", r, r))
         w, dw = quintic(d)
         dens = w.sum(axis=1)

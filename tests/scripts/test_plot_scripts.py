@@ -5,7 +5,8 @@ fraction of 3 unit beads in a 10 x 5 x 10 box is 4 pi / 500, a Mason number is
 6 pi eta0 a^2 gamma_dot / F0, realisations combine into their mean and sample standard
 deviation, and the rigid-chain law A - s B / ratio fitted to exact co-rotating points returns
 their A and B and predicts the counter-rotating ones, and the shear moment of a lattice at rest
-is 0.8822 at every fluid particle (solvent_moment.py), and stress parts averaged over the field
+is 0.8822 at every fluid particle (solvent_moment.py), a checkerboard on a linear shear is the
+only velocity noise that velocity_noise.py sees, and stress parts averaged over the field
 phases that two runs both define are those phases' mean (stress_parts_by_phase.py). Run by
 ctest (label unit); exits non-zero on the first failure."""
 import math
@@ -247,6 +248,27 @@ def checks(tmp):
           "solvent_moment: the lattice at rest has S = 0.8822 everywhere, no particle off its plane")
     check(f"eta_solvent/eta0 = {0.8822 / 0.9269:.4f}" in out,
           f"solvent_moment: eta_solvent/eta0 = 0.8822 / 0.9269 = {0.8822 / 0.9269:.4f}")
+
+    # velocity_noise.py on the same lattice, sheared at SHEAR along x with a checkerboard
+    # eps (-1)^(i+j+k) along y on top: the linear shear is its own sphere mean, so in the core
+    # every particle's deviation is eps (1 - c/n), c the checkerboard's sum over the n sites of
+    # the cut-off sphere (|o| < 3, the particle itself included).
+    eps = 0.1 * SHEAR * dx
+    idx = np.array([(i, j, k) for k in ks for j in range(n) for i in range(n)])
+    vel = np.zeros_like(sites)
+    vel[:, 0] = SHEAR * (sites[:, 2] - 0.5 * nz * dx)
+    vel[:, 1] = eps * (-1.0) ** idx.sum(axis=1)
+    offsets = np.array([(a, b, c) for a in range(-2, 3) for b in range(-2, 3) for c in range(-2, 3)
+                        if a * a + b * b + c * c < 9])
+    expected = 0.1 * abs(1 - np.sum((-1.0) ** offsets.sum(axis=1)) / len(offsets))
+    with h5py.File(ckpt, "a") as f:
+        f["particles/v"] = vel
+        f.attrs["config"] = f.attrs["config"] + f"[flow]\nshear_rate = {SHEAR}\n"
+    out = run("velocity_noise.py", ckpt)
+    got = [float(w.rstrip(")")) for w in out.split() if w[0].isdigit() and "." in w][-2:]
+    check(len(got) == 2 and all(abs(g - expected) < 6e-5 for g in got),
+          f"velocity_noise: a checkerboard of 0.1 gamma_dot dx on the shear gives "
+          f"0.1 |1 - c/n| = {expected:.4f} in the core: {got}")
 
 
     # stress_planes.py on a lattice between no walls, sheared at SHEAR: with the pressure
