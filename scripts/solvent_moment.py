@@ -70,6 +70,15 @@ def load(path):
     return x / dx, lengths / dx, periodic, fluid
 
 
+def min_image(r, lengths, periodic):
+    """The separations r (last axis x, y, z) wrapped to their minimum image in place along the
+    periodic directions; returns r."""
+    for a in range(3):
+        if periodic[a]:
+            r[..., a] -= lengths[a] * np.round(r[..., a] / lengths[a])
+    return r
+
+
 def sphere_chunks(x, lengths, periodic, rows_order, cand_order, chunk=256):
     """Chunks of the particles rows_order against the candidates cand_order (both sorted by z)
     that can lie within the cut-off of them (all of cand_order if z is periodic, else the slab
@@ -84,11 +93,7 @@ def sphere_chunks(x, lengths, periodic, rows_order, cand_order, chunk=256):
             lo = np.searchsorted(zs, x[rows, 2].min() - 3.0)
             hi = np.searchsorted(zs, x[rows, 2].max() + 3.0, side="right")
             cand = cand_order[lo:hi]
-        r = x[rows, None, :] - x[None, cand, :]
-        for a in range(3):
-            if periodic[a]:
-                r[..., a] -= lengths[a] * np.round(r[..., a] / lengths[a])
-        yield start, rows, cand, r
+        yield start, rows, cand, min_image(x[rows, None, :] - x[None, cand, :], lengths, periodic)
 
 
 def moments(x, lengths, periodic, fluid, chunk=256):

@@ -21,7 +21,7 @@ import tomllib
 import h5py
 import numpy as np
 
-from solvent_moment import load, sphere_chunks
+from solvent_moment import load, min_image, sphere_chunks
 
 
 def noise(x, v, lengths, periodic, fluid, chunk=256):
@@ -44,10 +44,7 @@ def nearest_bead_distance(x, lengths, periodic, fluid, rows, chunk=512):
     if len(beads) == 0:
         return out
     for start in range(0, len(rows), chunk):
-        r = x[rows[start:start + chunk], None, :] - beads[None, :, :]
-        for a in range(3):
-            if periodic[a]:
-                r[..., a] -= lengths[a] * np.round(r[..., a] / lengths[a])
+        r = min_image(x[rows[start:start + chunk], None, :] - beads[None, :, :], lengths, periodic)
         out[start:start + chunk] = np.sqrt(np.einsum("ijk,ijk->ij", r, r).min(axis=1))
     return out
 
