@@ -22,6 +22,7 @@
 #include "magsph/run/report.hpp"
 #include "magsph/run/runner.hpp"
 #include "magsph/setup/reference_workload.hpp"
+#include "magsph/sweep/sweep_plan.hpp"
 #include "magsph/sweep/sweep_runner.hpp"
 #include "magsph/version.hpp"
 
@@ -96,7 +97,7 @@ int cmd_sweep(const std::string& file, int jobs, bool dry_run, bool summary_only
   o.stop = &g_stop;
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
-  const SweepResult r = run_sweep(read_input(file, [&] { return read_sweep_file(file); }), o);
+  const SweepResult r = run_sweep(read_input(file, [&] { return check_sweep_file(file); }), o);
   return r.interrupted ? 130 : r.completed == r.runs || dry_run || summary_only ? 0 : 1;
 }
 

@@ -167,6 +167,15 @@ void check_keys(ConfigReader& reader, const SweepFile& s) {
   }
 }
 
+/// Whether a problem of the sweep file's key \p key leaves the runs undefined: the base, how
+/// the parameters combine, the fixed and swept keys (and syntax errors, which have no key).
+bool shapes_the_runs(const std::string& key) {
+  const auto under = [&](std::string_view table) {
+    return key == table || key.rfind(std::string(table) + ".", 0) == 0;
+  };
+  return key.empty() || key == "base" || key == "combine" || under("set") || under("parameters");
+}
+
 std::size_t run_count(const SweepFile& s) {
   if (s.parameters.empty())
     return 1;
@@ -206,6 +215,15 @@ std::string sanitize_name(std::string_view text) {
 }
 
 SweepFile parse_sweep_file(std::string_view text, const std::string& path) {
+  std::vector<ConfigIssue> deferred;
+  SweepFile s = parse_sweep_file(text, path, deferred);
+  if (!deferred.empty())
+    throw ConfigError(std::move(deferred));
+  return s;
+}
+
+SweepFile parse_sweep_file(std::string_view text, const std::string& path,
+                           std::vector<ConfigIssue>& deferred) {
   toml::table root;
   try {
     root = toml::parse(text, std::string_view(path));
@@ -244,18 +262,31 @@ SweepFile parse_sweep_file(std::string_view text, const std::string& path) {
   check_keys(reader, s);
   if (reader.ok() && run_count(s) > kMaxRuns)
     r.issue("parameters", fmt::format("more than {} runs", kMaxRuns));
-  if (!reader.ok())
-    throw ConfigError(reader.sorted_issues());
+  if (reader.ok())
+    return s;
+  std::vector<ConfigIssue> issues = reader.sorted_issues();
+  const auto shapes_runs = [](const ConfigIssue& i) { return shapes_the_runs(i.key); };
+  if (std::any_of(issues.begin(), issues.end(), shapes_runs))
+    throw ConfigError(std::move(issues));
+  deferred.insert(deferred.end(), issues.begin(), issues.end());
   return s;
 }
 
-SweepFile read_sweep_file(const std::string& path) {
+SweepFile read_sweep_file(const std::string& path, std::vector<ConfigIssue>& deferred) {
   std::ifstream in(path, std::ios::binary);
   if (!in || fs::is_directory(path))
     throw IoError(fmt::format("cannot read sweep file '{}'", path));
   std::ostringstream text;
   text << in.rdbuf();
-  return parse_sweep_file(text.str(), path);
+  return parse_sweep_file(text.str(), path, deferred);
+}
+
+SweepFile read_sweep_file(const std::string& path) {
+  std::vector<ConfigIssue> deferred;
+  SweepFile s = read_sweep_file(path, deferred);
+  if (!deferred.empty())
+    throw ConfigError(std::move(deferred));
+  return s;
 }
 
 std::vector<SweepRun> expand_sweep(const SweepFile& s) {

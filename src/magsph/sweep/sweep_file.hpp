@@ -11,6 +11,8 @@
 #include <string_view>
 #include <vector>
 
+#include "magsph/core/error.hpp"
+
 namespace magsph {
 
 /// One value of a swept or fixed key.
@@ -77,6 +79,15 @@ SweepFile read_sweep_file(const std::string& path);
 /// As read_sweep_file(), from the text of the file; \p path names it in messages and anchors
 /// the relative paths base and output.
 SweepFile parse_sweep_file(std::string_view text, const std::string& path);
+
+/// As read_sweep_file(), but the problems that leave every run well defined, those of keys
+/// that no run is made from (jobs, threads_per_run, output, [summary], unknown top-level
+/// keys), go into \p deferred instead of being thrown, so that the runs' own problems can be
+/// reported with them (check_sweep_file() in sweep_plan.hpp). Throws ConfigError with all of
+/// them, \p deferred's too, when a problem lies in base, combine, [set] or [parameters].
+SweepFile read_sweep_file(const std::string& path, std::vector<ConfigIssue>& deferred);
+SweepFile parse_sweep_file(std::string_view text, const std::string& path,
+                           std::vector<ConfigIssue>& deferred);
 
 /// \p count values from \p from to \p to, both ends exact: equally spaced, or equally spaced in
 /// log(value) when \p log (then from, to > 0). count >= 2.

@@ -184,4 +184,17 @@ SweepPlan plan_sweep(const SweepFile& sweep, std::optional<int> jobs) {
   return plan;
 }
 
+SweepFile check_sweep_file(const std::string& path) {
+  std::vector<ConfigIssue> issues;
+  SweepFile sweep = read_sweep_file(path, issues);
+  if (issues.empty())
+    return sweep;
+  try {
+    (void)plan_sweep(sweep);
+  } catch (const ConfigError& e) {
+    issues.insert(issues.end(), e.issues().begin(), e.issues().end());
+  }
+  throw ConfigError(std::move(issues));
+}
+
 } // namespace magsph

@@ -48,4 +48,10 @@ struct SweepPlan {
 /// there. \p jobs overrides the file's jobs.
 SweepPlan plan_sweep(const SweepFile& sweep, std::optional<int> jobs = std::nullopt);
 
+/// read_sweep_file(), with every problem reported at once: when the file's own problems leave
+/// the runs well defined (a bad jobs, an unknown top-level key), the runs are planned too and
+/// ConfigError lists the file's problems and then plan_sweep()'s. A file without problems is
+/// returned unplanned (plan_sweep() reports its runs' problems).
+SweepFile check_sweep_file(const std::string& path);
+
 } // namespace magsph

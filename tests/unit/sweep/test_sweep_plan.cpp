@@ -51,6 +51,50 @@ TEST(SweepPlan, AProblemOfEveryRunIsReportedOnce) {
       << issues[0];
 }
 
+TEST(SweepPlan, TheFilesOwnProblemsAndTheRunsAreReportedAtOnce) {
+  TempDir dir;
+  const std::string sweep = write_sweep(dir.path(), R"(base = "base.toml"
+jobs = 0
+[summary]
+last_periods = 1
+[parameters]
+"fluid.eta0" = [0.5, -1.0]
+)");
+  const auto issues = testing_support::config_issues([&] { (void)check_sweep_file(sweep); });
+  EXPECT_EQ(issues, (std::vector<std::string>{
+                        sweep + ":2:8: jobs: must be in [1, 4096] (got 0)",
+                        sweep + ":4:16: summary.last_periods: must be in [2, 1000000] (got 1)",
+                        "run 0001_eta0=-1: " + sweep + ":6:22: fluid.eta0: must be > 0 (got -1)"}));
+  // read_sweep_file() alone reports the file's problems only, as before
+  EXPECT_EQ(testing_support::config_issues([&] { (void)read_sweep_file(sweep); }).size(), 2u);
+}
+
+TEST(SweepPlan, AProblemThatShapesTheRunsStopsBeforeThem) {
+  TempDir dir;
+  const std::string sweep = write_sweep(dir.path(), R"(base = "base.toml"
+jobs = 0
+combine = "zip"
+[parameters]
+"fluid.eta0" = [0.5, -1.0]
+"fluid.rho0" = [1.0]
+)");
+  const auto issues = testing_support::config_issues([&] { (void)check_sweep_file(sweep); });
+  ASSERT_EQ(issues.size(), 2u) << ::testing::PrintToString(issues);
+  EXPECT_EQ(issues[0], sweep + ":2:8: jobs: must be in [1, 4096] (got 0)");
+  EXPECT_NE(issues[1].find("parameters.fluid.rho0: combine = \"zip\" needs lists of one length"),
+            std::string::npos)
+      << issues[1];
+}
+
+TEST(SweepPlan, AFileWithoutProblemsIsReturnedAsRead) {
+  TempDir dir;
+  const std::string path = write_sweep(dir.path(), R"(base = "base.toml"
+[parameters]
+"fluid.eta0" = [0.5, 1.0]
+)");
+  EXPECT_EQ(check_sweep_file(path).parameters.size(), 1u);
+}
+
 TEST(SweepPlan, RunDirectoriesLogsAndJobs) {
   TempDir dir;
   const SweepPlan plan = plan_sweep(read_sweep_file(write_sweep(dir.path(), R"(base = "base.toml"
