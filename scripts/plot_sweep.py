@@ -1,8 +1,9 @@
 #!/usr/bin/python3
 """The paper's Figs. 2, 11, 13 and 16 (and Table II) from a magsph sweep's summary.csv: the
 time-averaged eta/eta0 with its error bar against a swept parameter (gamma_dot/omega_H by
-default), one curve per value of a second column (the field's sense by default). Broken chains
-are drawn open. --x takes a summary column, a dotted key of the runs' config.resolved.toml, or
+default), one curve per value of a second column (the field's sense by default; with several
+columns joined by commas, one curve per combination of their values). Broken chains are drawn
+open. --x takes a summary column, a dotted key of the runs' config.resolved.toml, or
 one computed from each run's config: phi (solid volume fraction sum 4/3 pi a^3 / (Lx Ly Lz),
 Fig. 13), mason (Mn = 6 pi eta0 a^2 gamma_dot / F0, Fig. 11), chains (number of chains, Fig. 16).
 --realisations combines the rows of one x (and one --by group) into the mean and the sample
@@ -92,9 +93,21 @@ def group_text(value):
 
 
 def group_order(group):
-    """Curves in numeric order where the groups are numbers, else in text order."""
-    value = number(group)
-    return (0, value, "") if not math.isnan(value) else (1, 0.0, str(group))
+    """Curves in numeric order where the groups are numbers, else in text order; a group of
+    several keys ("5.212e+04, counter") by each part in turn."""
+    def part_order(part):
+        value = number(part)
+        return (0, value, "") if not math.isnan(value) else (1, 0.0, part)
+    return tuple(part_order(part) for part in str(group).split(", "))
+
+
+def group_of(s, k, run_dir, keys):
+    """The --by group of row k: each key's value from the summary's column or, for keys the
+    sweep did not vary, the run's config, joined by ", " (those with no value left out); None
+    when no key has one."""
+    parts = [group_text(s[key][k]) if key in s else config_group(run_dir, key) for key in keys]
+    parts = [part for part in parts if part is not None]
+    return ", ".join(parts) if parts else None
 
 
 def rows_of(sweep_dir, s, args):
@@ -115,7 +128,7 @@ def rows_of(sweep_dir, s, args):
         x = number(s[args.x][k]) if args.x in s else from_config(run_dir, args.x)
         if math.isnan(x):
             fail(f"{sweep_dir}/summary.csv: {args.x} of {name} is not a number")
-        group = group_text(s[args.by][k]) if args.by in s else config_group(run_dir, args.by)
+        group = group_of(s, k, run_dir, args.by.split(","))
         out.append((x, group, eta, number(s["eta_over_eta0_error"][k]),
                     int(number(s["broken"][k]) == 1), run_dir, finished))
     return out, left_out
@@ -195,7 +208,8 @@ def main():
                     help="abscissa: a column, phi, mason, chains, or a dotted config key")
     ap.add_argument("--by", default="magnetics.sense",
                     help="column that separates the curves, numbers to four digits in numeric "
-                    "order (a name that is no column: one curve)")
+                    "order; several joined by commas, field_period,magnetics.sense (a name that "
+                    "is no column: one curve)")
     ap.add_argument("--xlabel", help="abscissa label (default: from --x)")
     ap.add_argument("--log", action="store_true", help="log-log axes")
     ap.add_argument("--realisations", action="store_true",

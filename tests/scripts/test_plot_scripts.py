@@ -226,6 +226,27 @@ def checks(tmp):
     order = [l.split()[1] for l in out.split("\n")[1:] if len(l.split()) == 5]
     check(order == ["1629", "1629", "3257", "1.303e+04"],
           f"--by field_period: three curves in numeric order: {order}")
+    # --by two keys, one a column of the second sweep only (the first did not vary the sense):
+    # the first's rows take it from their config.resolved.toml, and a counter-rotating run of
+    # one field period is a curve of its own, after the co-rotating one of that period.
+    for k in range(4):
+        os.makedirs(os.path.join(rates, f"run{k}"))
+        with open(os.path.join(rates, f"run{k}", "config.resolved.toml"), "w") as f:
+            f.write('[magnetics]\nsense = "co"\n')
+    senses = os.path.join(tmp, "senses")
+    os.makedirs(senses)
+    with open(os.path.join(senses, "summary.csv"), "w") as f:
+        f.write("index,name,magnetics.groups.ratio,magnetics.sense,eta_over_eta0_mean,"
+                "eta_over_eta0_error,broken,field_period[T],status\n")
+        f.write("0,run0,0.16,counter,1.4321,0.01,0,3257.2,completed\n")
+        f.write("1,run1,1.5,co,1.1776,0.01,0,3257.2,completed\n")
+    out = run("plot_sweep.py", rates, senses, "--by", "field_period,magnetics.sense", "--output",
+              os.path.join(tmp, "f2.png"))
+    rows = [l.split() for l in out.split("\n")[1:] if len(l.split()) == 6]
+    groups = [" ".join(r[1:3]) for r in rows]
+    check(groups == ["1629, co", "1629, co", "3257, co", "3257, co", "3257, counter",
+                     "1.303e+04, co"] and rows[4][3] == "1.4321" and rows[3][3] == "1.1776",
+          f"--by field_period,magnetics.sense: one curve per pair, in order: {groups}")
 
     # solvent_moment.py on a checkpoint of the lattice at rest between walls: every fluid
     # particle's shear moment is the lattice's, 0.882 (lattice_shear_moment(1, false)), and the
