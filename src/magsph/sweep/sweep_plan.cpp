@@ -193,6 +193,8 @@ SweepFile check_sweep_file(const std::string& path) {
     (void)plan_sweep(sweep);
   } catch (const ConfigError& e) {
     issues.insert(issues.end(), e.issues().begin(), e.issues().end());
+  } catch (const Error&) {
+    // a run directory that cannot be read: run_sweep() plans again once the file is mended
   }
   throw ConfigError(std::move(issues));
 }
