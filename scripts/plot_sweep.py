@@ -2,8 +2,8 @@
 """The paper's Figs. 2, 11, 13 and 16 (and Table II) from a magsph sweep's summary.csv: the
 time-averaged eta/eta0 with its error bar against a swept parameter (gamma_dot/omega_H by
 default), one curve per value of a second column (the field's sense by default; with several
-columns joined by commas, one curve per combination of their values). Broken chains are drawn
-open. --x takes a summary column, a dotted key of the runs' config.resolved.toml, or
+columns joined by commas, one curve per combination of their values; --only KEY=VALUE keeps the
+rows of one value of a key). Broken chains are drawn open. --x takes a summary column, a dotted key of the runs' config.resolved.toml, or
 one computed from each run's config: phi (solid volume fraction sum 4/3 pi a^3 / (Lx Ly Lz),
 Fig. 13), mason (Mn = 6 pi eta0 a^2 gamma_dot / F0, Fig. 11), chains (number of chains, Fig. 16).
 --realisations combines the rows of one x (and one --by group) into the mean and the sample
@@ -110,6 +110,25 @@ def group_of(s, k, run_dir, keys):
     return ", ".join(parts) if parts else None
 
 
+def kept(have, want):
+    """--only: whether a row's value of a key (as group_of gives it) is the one asked for,
+    numbers to four significant digits as the legend shows them."""
+    if have is None:
+        return False
+    a, b = number(have), number(want)
+    if not math.isnan(a) and not math.isnan(b):
+        return group_text(a) == group_text(b)
+    return have == want
+
+
+def only_pair(text):
+    """--only KEY=VALUE as (KEY, VALUE)."""
+    key, eq, value = text.partition("=")
+    if not eq or not key or not value:
+        raise argparse.ArgumentTypeError(f"{text!r}: expected KEY=VALUE")
+    return key, value
+
+
 def rows_of(sweep_dir, s, args):
     """(x, group, eta, error, broken, run directory, finished) of every row of one sweep with an
     average, x and group from the summary's columns or, for keys the sweep did not vary, the
@@ -125,6 +144,8 @@ def rows_of(sweep_dir, s, args):
             left_out += 1
             continue
         run_dir = os.path.join(sweep_dir, name)
+        if not all(kept(group_of(s, k, run_dir, [key]), value) for key, value in args.only):
+            continue
         x = number(s[args.x][k]) if args.x in s else from_config(run_dir, args.x)
         if math.isnan(x):
             fail(f"{sweep_dir}/summary.csv: {args.x} of {name} is not a number")
@@ -210,6 +231,9 @@ def main():
                     help="column that separates the curves, numbers to four digits in numeric "
                     "order; several joined by commas, field_period,magnetics.sense (a name that "
                     "is no column: one curve)")
+    ap.add_argument("--only", type=only_pair, action="append", default=[], metavar="KEY=VALUE",
+                    help="draw only the rows whose KEY (a column or config key) is VALUE; "
+                    "repeatable: magnetics.sense=co")
     ap.add_argument("--xlabel", help="abscissa label (default: from --x)")
     ap.add_argument("--log", action="store_true", help="log-log axes")
     ap.add_argument("--realisations", action="store_true",
@@ -240,6 +264,9 @@ def main():
         left_out += n
     if left_out:
         print(f"note: {left_out} row(s) of runs not completed left out (--unfinished draws them)")
+    if not rows and args.only:
+        fail(f"no row of {', '.join(args.sweep_dir)} with an eta/eta0 average has "
+             + " and ".join(f"{k} = {v}" for k, v in args.only))
     if not rows:
         fail(f"no row of {', '.join(args.sweep_dir)} has an eta/eta0 average of a completed run yet"
              + (" (--unfinished: of the runs so far)" if left_out else ""))

@@ -247,6 +247,18 @@ def checks(tmp):
     check(groups == ["1629, co", "1629, co", "3257, co", "3257, co", "3257, counter",
                      "1.303e+04, co"] and rows[4][3] == "1.4321" and rows[3][3] == "1.1776",
           f"--by field_period,magnetics.sense: one curve per pair, in order: {groups}")
+    # --only keeps the rows of one value, from a column or from the config: the co-rotating
+    # rows of both sweeps, and of those the field period 3257 (a number, to four digits).
+    out = run("plot_sweep.py", rates, senses, "--by", "field_period", "--only", "magnetics.sense=co",
+              "--output", os.path.join(tmp, "f3.png"))
+    rows = [l.split() for l in out.split("\n")[1:] if len(l.split()) == 5]
+    check(len(rows) == 5 and "1.4321" not in out and "1.1776" in out,
+          f"--only magnetics.sense=co: the five co-rotating rows, not the counter one: {len(rows)}")
+    out = run("plot_sweep.py", rates, senses, "--by", "none", "--only", "magnetics.sense=co",
+              "--only", "field_period=3257.20", "--output", os.path.join(tmp, "f4.png"))
+    rows = [l.split() for l in out.split("\n")[1:] if len(l.split()) == 4 and "wrote" not in l]
+    check(sorted(r[1] for r in rows) == ["1.1300", "1.1776"],
+          f"--only twice: co-rotating and field period 3257: {[r[1] for r in rows]}")
 
     # solvent_moment.py on a checkpoint of the lattice at rest between walls: every fluid
     # particle's shear moment is the lattice's, 0.882 (lattice_shear_moment(1, false)), and the
