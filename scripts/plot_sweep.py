@@ -3,8 +3,8 @@
 time-averaged eta/eta0 with its error bar against a swept parameter (gamma_dot/omega_H by
 default), one curve per value of a second column (the field's sense by default; with several
 columns joined by commas, one curve per combination of their values; --only KEY=VALUE keeps the
-rows of one value of a key). Broken chains are drawn open. --x takes a summary column, a dotted key of the runs' config.resolved.toml, or
-one computed from each run's config: phi (solid volume fraction sum 4/3 pi a^3 / (Lx Ly Lz),
+rows of one value of a key). Broken chains are drawn open. --x takes a summary column, a dotted
+key of the runs' config.resolved.toml, or one computed from each run's config: phi (solid volume fraction sum 4/3 pi a^3 / (Lx Ly Lz),
 Fig. 13), mason (Mn = 6 pi eta0 a^2 gamma_dot / F0, Fig. 11), chains (number of chains, Fig. 16).
 --realisations combines the rows of one x (and one --by group) into the mean and the sample
 standard deviation of their eta/eta0 (Table II, Fig. 16). --martin-anderson fits the Mason-number
@@ -133,18 +133,19 @@ def rows_of(sweep_dir, s, args):
     """(x, group, eta, error, broken, run directory, finished) of every row of one sweep with an
     average, x and group from the summary's columns or, for keys the sweep did not vary, the
     run's config; rows of unfinished runs only with --unfinished (a summary without a status
-    column counts every row as finished). Also returns how many unfinished rows were left out."""
+    column counts every row as finished), and of those only the rows that --only keeps. Also
+    returns how many unfinished rows (of those --only keeps) were left out."""
     out, left_out = [], 0
     for k, name in enumerate(s["name"]):
         eta = number(s["eta_over_eta0_mean"][k])
         if math.isnan(eta):
             continue
+        run_dir = os.path.join(sweep_dir, name)
+        if not all(kept(group_of(s, k, run_dir, [key]), value) for key, value in args.only):
+            continue
         finished = "status" not in s or s["status"][k] == "completed"
         if not finished and not args.unfinished:
             left_out += 1
-            continue
-        run_dir = os.path.join(sweep_dir, name)
-        if not all(kept(group_of(s, k, run_dir, [key]), value) for key, value in args.only):
             continue
         x = number(s[args.x][k]) if args.x in s else from_config(run_dir, args.x)
         if math.isnan(x):
