@@ -4,8 +4,9 @@ time-averaged eta/eta0 with its error bar against a swept parameter (gamma_dot/o
 default), one curve per value of a second column (the field's sense by default; with several
 columns joined by commas, one curve per combination of their values; --only KEY=VALUE keeps the
 rows of one value of a key). Broken chains are drawn open. --x takes a summary column, a dotted
-key of the runs' config.resolved.toml, or one computed from each run's config: phi (solid volume fraction sum 4/3 pi a^3 / (Lx Ly Lz),
-Fig. 13), mason (Mn = 6 pi eta0 a^2 gamma_dot / F0, Fig. 11), chains (number of chains, Fig. 16).
+key of the runs' config.resolved.toml, or one computed from each run's config: phi (solid
+volume fraction sum 4/3 pi a^3 / (Lx Ly Lz), Fig. 13), mason (Mn = 6 pi eta0 a^2 gamma_dot /
+F0, Fig. 11), chains (number of chains, Fig. 16).
 --realisations combines the rows of one x (and one --by group) into the mean and the sample
 standard deviation of their eta/eta0 (Table II, Fig. 16). --martin-anderson fits the Mason-number
 line eta/eta0 - 1 = c / Mn of Martin & Anderson; --phi draws the paper's eta/eta0 = 1 + Mn*/Mn,
