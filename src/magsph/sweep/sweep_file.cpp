@@ -176,6 +176,16 @@ bool shapes_the_runs(const std::string& key) {
   return key.empty() || key == "base" || key == "combine" || under("set") || under("parameters");
 }
 
+/// The text of the sweep file \p path; IoError when it cannot be read.
+std::string sweep_file_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in || fs::is_directory(path))
+    throw IoError(fmt::format("cannot read sweep file '{}'", path));
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
 std::size_t run_count(const SweepFile& s) {
   if (s.parameters.empty())
     return 1;
@@ -273,20 +283,11 @@ SweepFile parse_sweep_file(std::string_view text, const std::string& path,
 }
 
 SweepFile read_sweep_file(const std::string& path, std::vector<ConfigIssue>& deferred) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in || fs::is_directory(path))
-    throw IoError(fmt::format("cannot read sweep file '{}'", path));
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_sweep_file(text.str(), path, deferred);
+  return parse_sweep_file(sweep_file_text(path), path, deferred);
 }
 
 SweepFile read_sweep_file(const std::string& path) {
-  std::vector<ConfigIssue> deferred;
-  SweepFile s = read_sweep_file(path, deferred);
-  if (!deferred.empty())
-    throw ConfigError(std::move(deferred));
-  return s;
+  return parse_sweep_file(sweep_file_text(path), path);
 }
 
 std::vector<SweepRun> expand_sweep(const SweepFile& s) {
