@@ -170,10 +170,8 @@ void check_keys(ConfigReader& reader, const SweepFile& s) {
 /// Whether a problem of the sweep file's key \p key leaves the runs undefined: the base, how
 /// the parameters combine, the fixed and swept keys (and syntax errors, which have no key).
 bool shapes_the_runs(const std::string& key) {
-  const auto under = [&](std::string_view table) {
-    return key == table || key.rfind(std::string(table) + ".", 0) == 0;
-  };
-  return key.empty() || key == "base" || key == "combine" || under("set") || under("parameters");
+  return key.empty() || key == "base" || key == "combine" || key_within(key, "set") ||
+         key_within(key, "parameters");
 }
 
 /// The text of the sweep file \p path; IoError when it cannot be read.
@@ -210,6 +208,11 @@ std::vector<double> range_values(double from, double to, int count, bool log) {
   out.front() = from; // exact ends, whatever the rounding of exp(log(x))
   out.back() = to;
   return out;
+}
+
+bool key_within(std::string_view key, std::string_view table) {
+  return key.substr(0, table.size()) == table &&
+         (key.size() == table.size() || key[table.size()] == '.');
 }
 
 std::string sanitize_name(std::string_view text) {

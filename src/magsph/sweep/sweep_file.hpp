@@ -96,6 +96,10 @@ std::vector<double> range_values(double from, double to, int count, bool log);
 /// Every run of the sweep, in order (grid: the last key varies fastest).
 std::vector<SweepRun> expand_sweep(const SweepFile& sweep);
 
+/// Whether the dotted key \p key is \p table or lies under it: "set", "set.fluid.dx" are under
+/// "set", "settings" is not.
+bool key_within(std::string_view key, std::string_view table);
+
 /// \p text with every run of '_' and of characters other than letters, digits and . - + =
 /// replaced by one '_'.
 std::string sanitize_name(std::string_view text);

@@ -26,8 +26,7 @@ const SweepValue* origin(const SweepFile& sweep, const SweepRun& run, const std:
   const SweepValue* best = nullptr;
   std::size_t best_length = 0;
   const auto consider = [&](const std::string& k, const SweepValue& v) {
-    const bool covers = key == k || key.rfind(k + ".", 0) == 0;
-    if (covers && k.size() >= best_length) {
+    if (key_within(key, k) && k.size() >= best_length) {
       best = &v;
       best_length = k.size();
     }

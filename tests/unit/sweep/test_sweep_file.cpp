@@ -97,6 +97,16 @@ combine = "zip"
             (std::vector<std::string>{"fluid.eta0=1.0", "time.end_time=20.0", "run.threads=1"}));
 }
 
+TEST(SweepFile, AKeyIsWithinItselfAndTheTablesAboveIt) {
+  EXPECT_TRUE(key_within("set", "set"));
+  EXPECT_TRUE(key_within("set.fluid.dx", "set"));
+  EXPECT_TRUE(key_within("fluid.dx", "fluid"));
+  EXPECT_FALSE(key_within("settings", "set"));
+  EXPECT_FALSE(key_within("fluid.dx_factor", "fluid.dx"));
+  EXPECT_FALSE(key_within("fluid", "fluid.dx"));
+  EXPECT_FALSE(key_within("", "set"));
+}
+
 TEST(SweepFile, RangesAreLinearOrLogarithmicWithExactEnds) {
   const auto lin = range_values(0.1, 1.0, 4, false);
   EXPECT_EQ(lin.front(), 0.1);
