@@ -17,6 +17,13 @@
 #include "magsph/sph/cubic_harmonic.hpp"
 #include "magsph/sph/quintic_kernel.hpp"
 
+#if defined(__AVX512F__)
+#include "magsph/sph/intrinsics.hpp"
+#define MAGSPH_RSQRT14 1
+#else
+#define MAGSPH_RSQRT14 0
+#endif
+
 namespace magsph {
 
 struct FluidPairConstants {
@@ -54,6 +61,25 @@ inline bool far_from_periodic_faces(const Box& box, const Vec3 xi, double margin
   return true;
 }
 
+/// 1/sqrt(r2) as the pair terms take it. With AVX-512: the 14-bit estimate of VRSQRT14 taken
+/// to double precision by two Newton steps y (3/2 - (r2/2) y^2), each of which doubles the bits,
+/// to within 4 ulp of 1.0 / std::sqrt(r2) (3 measured, InverseSqrt.*). It replaces a square root
+/// and a division, whose 512-bit forms are slow on some CPUs (docs/PERFORMANCE.md, "On an Intel
+/// Skylake-SP machine"), and inverse_sqrt_lanes (pair_lanes.hpp) runs the same instructions in
+/// the same order, so the AVX-512 lanes and the portable pair terms give the same bits. Without
+/// AVX-512: the correctly rounded 1.0 / std::sqrt(r2).
+inline double inverse_sqrt(const double r2) noexcept {
+#if MAGSPH_RSQRT14
+  double y = _mm_cvtsd_f64(_mm_rsqrt14_sd(_mm_setzero_pd(), _mm_set_sd(r2)));
+  const double half_r2 = 0.5 * r2;
+  y = y * (1.5 - half_r2 * (y * y));
+  y = y * (1.5 - half_r2 * (y * y));
+  return y;
+#else
+  return 1.0 / std::sqrt(r2);
+#endif
+}
+
 /// a_ij for d = x_i - x_j (before the minimum image), u = v_i - v_j,
 /// sum_inv = 1/d_i^2 + 1/d_j^2 and sum_p = P_i/d_i^2 + P_j/d_j^2. Zero beyond the cut-off.
 template <bool Isotropic>
@@ -61,7 +87,7 @@ inline Vec3 fluid_pair_term(const FluidPairConstants& c, const Vec3 d, const Vec
                             const double sum_inv, const double sum_p) noexcept {
   const Vec3 rij = c.box.min_image(d);
   const double r2 = std::max(norm2(rij), c.r2_floor);
-  const double inv_r = 1.0 / std::sqrt(r2);
+  const double inv_r = inverse_sqrt(r2);
   const double wp = c.kernel.derivative(r2 * inv_r);
   double visc_term = c.visc * sum_inv * dot(rij, u) * inv_r * inv_r;
   if constexpr (Isotropic)
@@ -82,7 +108,7 @@ inline ConcentrationPair concentration_pair_term(const FluidPairConstants& c, co
                                                  const double inv_di) noexcept {
   const Vec3 rij = c.box.min_image(d);
   const double r2 = std::max(norm2(rij), c.r2_floor);
-  const double inv_r = 1.0 / std::sqrt(r2);
+  const double inv_r = inverse_sqrt(r2);
   const double scale = c.kernel.derivative(r2 * inv_r) * inv_r;
   return {rij * (scale * inv_dj), rij * (scale * inv_di)};
 }
@@ -94,7 +120,7 @@ inline double continuity_pair_term(const FluidPairConstants& c, const Vec3 d,
                                    const Vec3 u) noexcept {
   const Vec3 rij = c.box.min_image(d);
   const double r2 = std::max(norm2(rij), c.r2_floor);
-  const double inv_r = 1.0 / std::sqrt(r2);
+  const double inv_r = inverse_sqrt(r2);
   return dot(rij, u) * c.kernel.derivative(r2 * inv_r) * inv_r;
 }
 

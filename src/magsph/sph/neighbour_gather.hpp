@@ -21,14 +21,7 @@
 #include "magsph/core/vec3.hpp"
 
 #if defined(__AVX512F__) && defined(__AVX512VL__)
-// GCC 12's _mm512_undefined_pd(), inside the unpack and insert intrinsics, trips
-// -Wmaybe-uninitialized and, depending on what is inlined where, -Wuninitialized at the
-// intrinsics' own lines (false positives).
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#pragma GCC diagnostic ignored "-Wuninitialized"
-#include <immintrin.h>
-#pragma GCC diagnostic pop
+#include "magsph/sph/intrinsics.hpp"
 #define MAGSPH_LANE_GATHER 1
 #else
 #define MAGSPH_LANE_GATHER 0

@@ -4,8 +4,9 @@
 /// shifting adds to it or the continuity equation's, for one block of eight listed fluid
 /// neighbours, from the gather to the result in AVX-512 registers, without the unit-stride buffers
 /// the portable loop goes through (docs/PERFORMANCE.md, "Where the time goes"). Every lane runs the
-/// IEEE operations of fluid_pair_term, concentration_pair_term and continuity_pair_term
-/// (fluid_pair_term.hpp) in the same order, without fused multiply-adds (the project is
+/// operations of fluid_pair_term, concentration_pair_term and continuity_pair_term
+/// (fluid_pair_term.hpp; 1/r from VRSQRT14 in both, inverse_sqrt) in the same order, without
+/// fused multiply-adds (the project is
 /// compiled with -ffp-contract=off), so a block gives bit for bit what the portable loop gives and
 /// the pass's result does not depend on which path a pair takes (PairLanes.* compare every lane).
 /// The literal viscous term only: the isotropic one takes the portable loop.
@@ -92,6 +93,16 @@ inline __m512d kernel_derivative(const PairLaneConstants& c, __m512d r) noexcept
              add(sub(pow4(a), mul(broadcast(6.0), pow4(b))), mul(broadcast(15.0), pow4(e))));
 }
 
+/// inverse_sqrt (fluid_pair_term.hpp) of eight values: VRSQRT14's estimate and two Newton
+/// steps, the same operations in the same order.
+inline __m512d inverse_sqrt_lanes(const __m512d r2) noexcept {
+  const __m512d half_r2 = mul(broadcast(0.5), r2);
+  __m512d y = _mm512_rsqrt14_pd(r2);
+  y = mul(y, sub(broadcast(1.5), mul(half_r2, mul(y, y))));
+  y = mul(y, sub(broadcast(1.5), mul(half_r2, mul(y, y))));
+  return y;
+}
+
 /// What both pair terms need of the eight pairs of i and idx[0..7], from r = r_ij (minimum
 /// image): 1/r (r^2 floored) and W'(r), as fluid_pair_term and concentration_pair_term take
 /// them.
@@ -101,7 +112,7 @@ struct PairGeometryLanes {
 };
 inline PairGeometryLanes pair_geometry(const PairLaneConstants& c, const Lanes3& r) noexcept {
   const __m512d r2 = _mm512_max_pd(dot(r, r), c.r2_floor);
-  const __m512d inv_r = _mm512_div_pd(broadcast(1.0), _mm512_sqrt_pd(r2));
+  const __m512d inv_r = inverse_sqrt_lanes(r2);
   return {r, inv_r, kernel_derivative(c, mul(r2, inv_r))};
 }
 
