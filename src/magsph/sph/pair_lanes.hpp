@@ -3,12 +3,12 @@
 /// The force pass's eq. (1) pair term, and the concentration gradient's pair term that particle
 /// shifting adds to it or the continuity equation's, for one block of eight listed fluid
 /// neighbours, from the gather to the result in AVX-512 registers, without the unit-stride buffers
-/// the portable loop goes through (docs/PERFORMANCE.md, "Where the time goes"). Every lane runs the
-/// operations of fluid_pair_term, concentration_pair_term and continuity_pair_term
-/// (fluid_pair_term.hpp; 1/r from VRSQRT14 in both, inverse_sqrt) in the same order, without
-/// fused multiply-adds (the project is
-/// compiled with -ffp-contract=off), so a block gives bit for bit what the portable loop gives and
-/// the pass's result does not depend on which path a pair takes (PairLanes.* compare every lane).
+/// the portable loop goes through (docs/PERFORMANCE.md, "Where the time goes"). Every lane runs
+/// the operations of fluid_pair_term, concentration_pair_term and continuity_pair_term
+/// (fluid_pair_term.hpp; 1/r by inverse_sqrt's VRSQRT14 and Newton steps in both) in the same
+/// order, without fused multiply-adds (the project is compiled with -ffp-contract=off), so a
+/// block gives bit for bit what the portable loop gives and the pass's result does not depend on
+/// which path a pair takes (PairLanes.* compare every lane).
 /// The literal viscous term only: the isotropic one takes the portable loop.
 
 #include "magsph/sph/fluid_pair_term.hpp"
