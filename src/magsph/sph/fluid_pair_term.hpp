@@ -80,6 +80,17 @@ inline double inverse_sqrt(const double r2) noexcept {
 #endif
 }
 
+/// 1/r for a pair term: inverse_sqrt, or with \p Exact the correctly rounded 1.0 / std::sqrt(r2).
+/// The isotropic term's rows take Exact: they have no AVX-512 lanes to agree with, and the
+/// scalar VRSQRT14 in inverse_sqrt would keep GCC from vectorising their portable loop (the
+/// isotropic step ran at half its speed with it).
+template <bool Exact> inline double pair_inverse_r(const double r2) noexcept {
+  if constexpr (Exact)
+    return 1.0 / std::sqrt(r2);
+  else
+    return inverse_sqrt(r2);
+}
+
 /// a_ij for d = x_i - x_j (before the minimum image), u = v_i - v_j,
 /// sum_inv = 1/d_i^2 + 1/d_j^2 and sum_p = P_i/d_i^2 + P_j/d_j^2. Zero beyond the cut-off.
 template <bool Isotropic>
@@ -87,7 +98,7 @@ inline Vec3 fluid_pair_term(const FluidPairConstants& c, const Vec3 d, const Vec
                             const double sum_inv, const double sum_p) noexcept {
   const Vec3 rij = c.box.min_image(d);
   const double r2 = std::max(norm2(rij), c.r2_floor);
-  const double inv_r = inverse_sqrt(r2);
+  const double inv_r = pair_inverse_r<Isotropic>(r2);
   const double wp = c.kernel.derivative(r2 * inv_r);
   double visc_term = c.visc * sum_inv * dot(rij, u) * inv_r * inv_r;
   if constexpr (Isotropic)
@@ -99,16 +110,17 @@ inline Vec3 fluid_pair_term(const FluidPairConstants& c, const Vec3 d, const Vec
 /// The concentration gradient's pair term (docs/MODEL.md, "Particle shifting") for
 /// d = x_i - x_j before the minimum image: to_i = W'(r) r_ij / (r d_j), what j adds to
 /// grad C_i, and to_j = W'(r) r_ij / (r d_i), what i takes from grad C_j. Zero beyond the
-/// cut-off and for a coincident pair.
+/// cut-off and for a coincident pair. Exact: 1/r as pair_inverse_r<Exact> takes it.
 struct ConcentrationPair {
   Vec3 to_i, to_j;
 };
+template <bool Exact = false>
 inline ConcentrationPair concentration_pair_term(const FluidPairConstants& c, const Vec3 d,
                                                  const double inv_dj,
                                                  const double inv_di) noexcept {
   const Vec3 rij = c.box.min_image(d);
   const double r2 = std::max(norm2(rij), c.r2_floor);
-  const double inv_r = inverse_sqrt(r2);
+  const double inv_r = pair_inverse_r<Exact>(r2);
   const double scale = c.kernel.derivative(r2 * inv_r) * inv_r;
   return {rij * (scale * inv_dj), rij * (scale * inv_di)};
 }
@@ -116,11 +128,13 @@ inline ConcentrationPair concentration_pair_term(const FluidPairConstants& c, co
 /// The continuity equation's pair term (docs/MODEL.md, "Density by continuity") for
 /// d = x_i - x_j before the minimum image and u = v_i - v_j: (r_ij . u) W'(r) / r, what the pair
 /// adds to dd_i/dt and, the same, to dd_j/dt. Zero beyond the cut-off and for a coincident pair.
+/// Exact: 1/r as pair_inverse_r<Exact> takes it.
+template <bool Exact = false>
 inline double continuity_pair_term(const FluidPairConstants& c, const Vec3 d,
                                    const Vec3 u) noexcept {
   const Vec3 rij = c.box.min_image(d);
   const double r2 = std::max(norm2(rij), c.r2_floor);
-  const double inv_r = inverse_sqrt(r2);
+  const double inv_r = pair_inverse_r<Exact>(r2);
   return dot(rij, u) * c.kernel.derivative(r2 * inv_r) * inv_r;
 }
 

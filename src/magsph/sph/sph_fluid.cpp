@@ -166,12 +166,12 @@ RowSums fluid_row(const FluidPairConstants c, std::size_t i, std::span<const std
       t.gx[k] = g.x, t.gy[k] = g.y, t.gz[k] = g.z;
       if constexpr (Gradient) {
         const ConcentrationPair q =
-            concentration_pair_term(c, {dx[k], dy[k], dz[k]}, inv_dj[k], grad.inv_di);
+            concentration_pair_term<Isotropic>(c, {dx[k], dy[k], dz[k]}, inv_dj[k], grad.inv_di);
         t.ix[k] = q.to_i.x, t.iy[k] = q.to_i.y, t.iz[k] = q.to_i.z;
         t.jx[k] = q.to_j.x, t.jy[k] = q.to_j.y, t.jz[k] = q.to_j.z;
       }
       if constexpr (Rate)
-        t.rt[k] = continuity_pair_term(c, {dx[k], dy[k], dz[k]}, {ux[k], uy[k], uz[k]});
+        t.rt[k] = continuity_pair_term<Isotropic>(c, {dx[k], dy[k], dz[k]}, {ux[k], uy[k], uz[k]});
     }
     t.sum_and_scatter(len, block, sums, out, grad, rate_out);
   }
@@ -347,7 +347,7 @@ PairForce SphFluid::fluid_pair_force(const ParticleStore& s, std::size_t i,
   const double rc = kernel_.cutoff();
   if (r2 >= rc * rc || r2 == 0.0)
     return {};
-  const double inv_r = inverse_sqrt(r2);
+  const double inv_r = 1.0 / std::sqrt(r2);
   const double wp_over_r = kernel_.derivative(r2 * inv_r) * inv_r;
   double visc = (kDimensions + 2.0) * params_.eta0 * (s.factors[i].inv_d2 + s.factors[j].inv_d2) *
                 dot(rij, s.v[i] - s.v[j]) * inv_r * inv_r;
