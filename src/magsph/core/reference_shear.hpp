@@ -34,6 +34,23 @@ struct ReferenceShear {
     return u_low + (u_high - u_low) * f;
   }
 
+  /// A bound on |Omega x r - (u(R + r) - u(R))| / |r| for every r and R: how fast a point of a
+  /// body turning at \p omega leaves the reference motion, per unit distance from the body's
+  /// centre. The difference is M r with M = [Omega]x - lambda rate s n^T (s the direction of
+  /// u_high - u_low, lambda in [0, 1] where the clamp of u cuts in), whose norm is convex in
+  /// lambda: at most max(|Omega|, min(|Omega| + rate, |M(1)|_F)), with the Frobenius norm
+  /// |M(1)|_F^2 = 2|Omega|^2 + rate^2 - 2 rate Omega.(n x s). For a body turning with the
+  /// vorticity at rate/2 that is rate/sqrt(2), not the 3 rate/2 of |Omega| + rate.
+  double spin_deviation_rate(const Vec3& omega) const noexcept {
+    const double w = norm(omega);
+    if (!(rate > 0.0))
+      return w;
+    const Vec3 du = u_high - u_low;
+    const Vec3 s = du * (1.0 / norm(du));
+    const double frobenius2 = 2.0 * w * w + rate * rate - 2.0 * rate * dot(omega, cross(normal, s));
+    return std::max(w, std::min(w + rate, std::sqrt(std::max(frobenius2, 0.0))));
+  }
+
   /// The reference of two planes: parallel, facing each other, each moving within its plane.
   /// Anything else (a wall moving along its normal, planes at an angle) gives no reference
   /// (rate 0, u = 0, from_walls false), and the list falls back to the particles' whole

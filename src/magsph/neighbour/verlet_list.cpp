@@ -14,11 +14,13 @@ namespace {
 
 /// Offsets along one direction of the sub-cells around a particle's own: up to five distinct
 /// cell coordinates (offsets -2..2), each with the smallest distance between the two cells
-/// along that direction (0 where the grid is too coarse for it to matter).
+/// along that direction (0 where the grid is too coarse for it to matter) and the periodic
+/// shift, -L, 0 or +L, that brings the particle's position next to that cell's.
 struct Reach {
   int count = 0;
   std::array<int, 5> coord{};
   std::array<double, 5> gap{};
+  std::array<double, 5> shift{};
 };
 
 /// The cell grid covering the particles: cells at least radius/2 wide, so that a particle's
@@ -26,7 +28,7 @@ struct Reach {
 struct Grid {
   std::array<int, 3> n{1, 1, 1};
   std::array<bool, 3> periodic{};
-  Vec3 lo{}, inv_size{}, size{};
+  Vec3 lo{}, inv_size{}, size{}, length{};
 
   int cell_coord(const Vec3& x, int k) const noexcept {
     const int c = static_cast<int>((x[k] - lo[k]) * inv_size[k]);
@@ -40,14 +42,18 @@ struct Grid {
     Reach r;
     for (int o = -2; o <= 2; ++o) {
       int q = c + o;
-      if (periodic[k])
+      double shift = 0.0;
+      if (periodic[k]) {
         q = ((q % n[k]) + n[k]) % n[k];
-      else if (q < 0 || q >= n[k])
+        shift = static_cast<double>((q - (c + o)) / n[k]) * length[k];
+      } else if (q < 0 || q >= n[k]) {
         continue;
+      }
       if (std::find(r.coord.begin(), r.coord.begin() + r.count, q) != r.coord.begin() + r.count)
         continue;
       // With fewer than five cells a coordinate may be reached both ways: no gap then.
       r.gap[r.count] = n[k] >= 5 ? std::max(std::abs(o) - 1, 0) * size[k] : 0.0;
+      r.shift[r.count] = shift;
       r.coord[r.count++] = q;
     }
     return r;
@@ -60,6 +66,7 @@ Grid make_grid(const Box& box, std::span<const Vec3> x, double radius) {
   for (int k = 0; k < 3; ++k) {
     double lo = 0.0, extent = box.length()[k];
     g.periodic[k] = box.periodic(k);
+    g.length[k] = box.length()[k];
     if (!box.periodic(k)) {
       double mn = std::numeric_limits<double>::max(), mx = std::numeric_limits<double>::lowest();
       for (const auto& p : x)
@@ -122,17 +129,37 @@ void VerletList::build(std::span<const Vec3> x, int threads, std::span<const Kin
       cell_particles[fill[cell_of[i]]++] = std::uint32_t(i);
   }
   // The positions in cell order, so that the candidate loop below reads them contiguously.
-  std::vector<Vec3> cell_x(n);
-  for (std::size_t s = 0; s < n; ++s)
-    cell_x[s] = x[cell_particles[s]];
+  // The positions in cell order, one array a coordinate, so that the candidate loop below
+  // reads them contiguously; and the last (highest) particle of each cell, whose rows hold
+  // their particles in ascending order.
+  std::vector<double> cell_xyz(3 * n);
+  double* const cx = cell_xyz.data();
+  double* const cy = cx + n;
+  double* const cz = cy + n;
+  for (std::size_t s = 0; s < n; ++s) {
+    const Vec3& p = x[cell_particles[s]];
+    cx[s] = p.x, cy[s] = p.y, cz[s] = p.z;
+  }
+  std::vector<std::uint32_t> cell_last(n_cells, 0);
+  for (std::size_t c = 0; c < n_cells; ++c)
+    if (cell_start[c + 1] > cell_start[c])
+      cell_last[c] = cell_particles[cell_start[c + 1] - 1];
+  // With five or more cells along every periodic direction each reached cell has one image
+  // near the particle, and its Reach::shift replaces the minimum image (no rounding a pair).
+  bool shifted = true;
+  for (int k = 0; k < 3; ++k)
+    shifted = shifted && (!g.periodic[k] || g.n[k] >= 5);
 
   const double r2 = r_list * r_list;
-  // visit(i, f) calls f(s0, s1) for ranges [s0, s1) of the cell order that together cover
-  // every cell that can hold a neighbour of i within r_list, each cell once.
+  // visit(i, f) calls f(s0, s1, shift) for ranges [s0, s1) of the cell order that together
+  // cover every cell that can hold a neighbour j > i within r_list, each cell once; shift is
+  // what to add to x_i to face that range's particles (not used without `shifted`). Ranges
+  // whose cells hold only particles below i are left out.
   auto visit = [&](std::size_t i, auto&& f) {
     const Vec3& xi = x[i];
     const Reach rx = g.reach(g.cell_coord(xi, 0), 0), ry = g.reach(g.cell_coord(xi, 1), 1),
                 rz = g.reach(g.cell_coord(xi, 2), 2);
+    const auto self = static_cast<std::uint32_t>(i);
     for (int a = 0; a < rz.count; ++a)
       for (int b = 0; b < ry.count; ++b) {
         const double gap2 = rz.gap[a] * rz.gap[a] + ry.gap[b] * ry.gap[b];
@@ -143,20 +170,26 @@ void VerletList::build(std::span<const Vec3> x, int threads, std::span<const Kin
         const std::size_t row_base =
             (static_cast<std::size_t>(rz.coord[a]) * g.n[1] + ry.coord[b]) * g.n[0];
         int run_first = -1, run_last = -1;
+        double run_shift = 0.0;
+        std::uint32_t run_top = 0;
+        auto flush = [&] {
+          if (run_first >= 0 && run_top > self)
+            f(cell_start[row_base + run_first], cell_start[row_base + run_last + 1],
+              Vec3{run_shift, ry.shift[b], rz.shift[a]});
+        };
         for (int c = 0; c < rx.count; ++c) {
           if (gap2 + rx.gap[c] * rx.gap[c] >= r2)
             continue;
           const int q = rx.coord[c];
+          const std::uint32_t top = cell_last[row_base + q];
           if (run_first >= 0 && q == run_last + 1) {
-            run_last = q;
+            run_last = q, run_top = std::max(run_top, top);
             continue;
           }
-          if (run_first >= 0)
-            f(cell_start[row_base + run_first], cell_start[row_base + run_last + 1]);
-          run_first = run_last = q;
+          flush();
+          run_first = run_last = q, run_top = top, run_shift = rx.shift[c];
         }
-        if (run_first >= 0)
-          f(cell_start[row_base + run_first], cell_start[row_base + run_last + 1]);
+        flush();
       }
   };
   // The j > i within r_list of row i into row[0, count): every candidate is written and the
@@ -166,15 +199,25 @@ void VerletList::build(std::span<const Vec3> x, int threads, std::span<const Kin
     const Vec3 xi = x[i];
     const auto self = static_cast<std::uint32_t>(i);
     std::size_t count = 0;
-    visit(i, [&](std::uint32_t s0, std::uint32_t s1) {
+    visit(i, [&](std::uint32_t s0, std::uint32_t s1, const Vec3& shift) {
       if (row.size() < count + (s1 - s0))
         row.resize(2 * (count + (s1 - s0)));
       std::uint32_t* out = row.data();
-      for (std::uint32_t s = s0; s < s1; ++s) {
-        const std::uint32_t j = cell_particles[s];
-        out[count] = j;
-        count +=
-            static_cast<std::size_t>((j > self) & (norm2(box_.min_image(xi - cell_x[s])) < r2));
+      if (shifted) {
+        const Vec3 xs = xi + shift;
+        for (std::uint32_t s = s0; s < s1; ++s) {
+          const std::uint32_t j = cell_particles[s];
+          const double dx = xs.x - cx[s], dy = xs.y - cy[s], dz = xs.z - cz[s];
+          out[count] = j;
+          count += static_cast<std::size_t>((j > self) & (dx * dx + dy * dy + dz * dz < r2));
+        }
+      } else {
+        for (std::uint32_t s = s0; s < s1; ++s) {
+          const std::uint32_t j = cell_particles[s];
+          const Vec3 d = box_.min_image(xi - Vec3{cx[s], cy[s], cz[s]});
+          out[count] = j;
+          count += static_cast<std::size_t>((j > self) & (norm2(d) < r2));
+        }
       }
     });
     return count;

@@ -117,15 +117,16 @@ void RigidBodies::set_momenta(int b, const Vec3& velocity, const Vec3& angular_m
 
 double RigidBodies::max_displacement(double dt, const ReferenceShear& u,
                                      std::size_t first) const noexcept {
-  // A particle p of body b moves at V + Omega x r_p, |r_p| <= extent, and u changes by at most
-  // rate |x.n - y.n| between two points, so |v_p - u(x_p)| <= |V - u(R)| + (|Omega| + rate)
-  // extent, with u(R) taken at the end of the step (R moved by V dt along n in it).
+  // A particle p of body b moves at V + Omega x r_p, |r_p| <= extent, so |v_p - u(x_p)| <=
+  // |V - u(R)| + |Omega x r_p - (u(x_p) - u(R))|, the second term at most
+  // spin_deviation_rate(Omega) extent (at most (|Omega| + rate) extent), with u(R) taken at the
+  // end of the step (R moved by V dt along n in it).
   double d = 0.0;
   for (std::size_t k = first; k < bodies_.size(); ++k) {
     const RigidBody& b = bodies_[k];
     if (b.motion != Motion::Fixed)
       d = std::max(d, (norm(b.velocity - u.velocity(b.position)) +
-                       (norm(b.angular_velocity) + u.rate) * b.extent +
+                       u.spin_deviation_rate(b.angular_velocity) * b.extent +
                        u.rate * std::abs(dot(b.velocity, u.normal)) * dt) *
                           dt);
   }

@@ -215,6 +215,40 @@ TEST(VerletList, UnderAWallShearTheListStaysCompleteUntilStaleAndLastsLonger) {
   EXPECT_EQ(deviation_only.stale_at, -1);
 }
 
+TEST(ReferenceShear, SpinDeviationBoundsATurningBodysDepartureFromTheShear) {
+  BodyGeometry low, high;
+  low.normal = {0.0, 0.0, 1.0}, high.normal = {0.0, 0.0, -1.0};
+  high.origin = {0.0, 0.0, 4.0};
+  low.velocity = {-0.2, 0.0, 0.0}, high.velocity = {0.2, 0.0, 0.0};
+  const ReferenceShear u = ReferenceShear::between(low, high); // rate 0.1 along x, vorticity +y
+  ASSERT_NEAR(u.rate, 0.1, 1e-15);
+  // Turning with the vorticity at rate/2 the body leaves the shear at the strain rate only;
+  // the bound is the Frobenius norm rate/sqrt(2), against |Omega| + rate = 0.15 before.
+  EXPECT_NEAR(u.spin_deviation_rate({0.0, 0.05, 0.0}), 0.1 / std::sqrt(2.0), 1e-15);
+  EXPECT_NEAR(u.spin_deviation_rate({0.0, -0.05, 0.0}), 0.15, 1e-15);    // against it: no gain
+  EXPECT_EQ(ReferenceShear{}.spin_deviation_rate({0.3, 0.0, 0.4}), 0.5); // no walls: |Omega|
+  // Sampled: centres inside the gap and beyond it (where the clamp of u cuts in), offsets in
+  // every direction. The bound holds everywhere and is within sqrt(3) of the sampled largest
+  // ratio (the Frobenius norm of a 3 x 3 matrix is at most sqrt(3) times its spectral norm).
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0), centre_z(-3.0, 7.0);
+  for (int trial = 0; trial < 50; ++trial) {
+    const Vec3 omega = Vec3{unit(rng), unit(rng), unit(rng)} * 0.2;
+    const double bound = u.spin_deviation_rate(omega);
+    EXPECT_LE(bound, norm(omega) + u.rate + 1e-15);
+    double largest = 0.0;
+    for (int k = 0; k < 4000; ++k) {
+      const Vec3 centre{unit(rng), unit(rng), centre_z(rng)};
+      const Vec3 r{unit(rng), unit(rng), unit(rng)};
+      const double ratio =
+          norm(cross(omega, r) - (u.velocity(centre + r) - u.velocity(centre))) / norm(r);
+      ASSERT_LE(ratio, bound * (1.0 + 1e-12)) << "trial " << trial;
+      largest = std::max(largest, ratio);
+    }
+    EXPECT_GE(largest * std::sqrt(3.0), bound) << "trial " << trial;
+  }
+}
+
 TEST(VerletList, WithoutAReferenceShearTheRuleIsHalfTheSkin) {
   // Two planes that do not slide (one moves along its normal) give no reference motion.
   BodyGeometry low, high;
