@@ -2,7 +2,8 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # Unit tests: fast, run under the sanitizers too. Physics tests: analytic validation cases,
-# each a few minutes at most on one core.
+# each a few minutes at most on one core (the free sphere in shear, about 9 minutes, is the
+# longest: docs/VALIDATION.md).
 #
 # ctest runs as many tests at once as there are cores (scripts/test.sh), so each test gets one
 # OpenMP thread unless it asks for more: two tests of two threads each on two cores had every
