@@ -128,10 +128,9 @@ void VerletList::build(std::span<const Vec3> x, int threads, std::span<const Kin
     for (std::size_t i = 0; i < n; ++i)
       cell_particles[fill[cell_of[i]]++] = std::uint32_t(i);
   }
-  // The positions in cell order, so that the candidate loop below reads them contiguously.
   // The positions in cell order, one array a coordinate, so that the candidate loop below
-  // reads them contiguously; and the last (highest) particle of each cell, whose rows hold
-  // their particles in ascending order.
+  // reads them contiguously; and each cell's last particle, its highest (a cell holds its
+  // particles in ascending order).
   std::vector<double> cell_xyz(3 * n);
   double* const cx = cell_xyz.data();
   double* const cy = cx + n;
