@@ -160,9 +160,11 @@ std::string describe(const SimulationParams& p, const DerivedQuantities& q, int 
   const double left = static_cast<double>(total) *
                       static_cast<double>(std::max<std::int64_t>(0, q.steps - from_step));
   line(from_step > 0 ? "estimated run time left" : "estimated run time",
-       fmt::format("{} (at {:.3g} particle-steps/s per thread{})",
-                   format_duration(left / (kNominalRatePerThread * threads)), kNominalRatePerThread,
-                   from_step > 0 ? fmt::format(", from step {}", from_step) : ""));
+       fmt::format("{} ({}at {:.3g} particle-steps/s per thread, the reference machine's; "
+                   "`magsph bench` times this one)",
+                   format_duration(left / (kNominalRatePerThread * threads)),
+                   from_step > 0 ? fmt::format("from step {}, ", from_step) : "",
+                   kNominalRatePerThread));
   const OutputParams& out = p.output;
   std::string when;
   if (out.checkpoint_every > 0)
