@@ -38,6 +38,15 @@ struct Grid {
     return static_cast<std::uint32_t>((cell_coord(x, 2) * n[1] + cell_coord(x, 1)) * n[0] +
                                       cell_coord(x, 0));
   }
+  /// Whether every reached cell faces a particle through one image: five cells or more along
+  /// every periodic direction (Reach::shift then replaces the minimum image). With fewer, a
+  /// coordinate may be reached both ways.
+  bool one_image() const noexcept {
+    for (int k = 0; k < 3; ++k)
+      if (periodic[k] && n[k] < 5)
+        return false;
+    return true;
+  }
   Reach reach(int c, int k) const noexcept {
     Reach r;
     for (int o = -2; o <= 2; ++o) {
@@ -143,11 +152,9 @@ void VerletList::build(std::span<const Vec3> x, int threads, std::span<const Kin
   for (std::size_t c = 0; c < n_cells; ++c)
     if (cell_start[c + 1] > cell_start[c])
       cell_last[c] = cell_particles[cell_start[c + 1] - 1];
-  // With five or more cells along every periodic direction each reached cell has one image
-  // near the particle, and its Reach::shift replaces the minimum image (no rounding a pair).
-  bool shifted = true;
-  for (int k = 0; k < 3; ++k)
-    shifted = shifted && (!g.periodic[k] || g.n[k] >= 5);
+  // With one image a reached cell, its Reach::shift replaces the minimum image (no rounding a
+  // pair).
+  const bool shifted = g.one_image();
 
   const double r2 = r_list * r_list;
   // visit(i, f) calls f(s0, s1, shift) for ranges [s0, s1) of the cell order that together

@@ -347,7 +347,7 @@ PairForce SphFluid::fluid_pair_force(const ParticleStore& s, std::size_t i,
   const double rc = kernel_.cutoff();
   if (r2 >= rc * rc || r2 == 0.0)
     return {};
-  const double inv_r = 1.0 / std::sqrt(r2);
+  const double inv_r = pair_inverse_r<true>(r2);
   const double wp_over_r = kernel_.derivative(r2 * inv_r) * inv_r;
   double visc = (kDimensions + 2.0) * params_.eta0 * (s.factors[i].inv_d2 + s.factors[j].inv_d2) *
                 dot(rij, s.v[i] - s.v[j]) * inv_r * inv_r;
