@@ -67,7 +67,7 @@ void shared_row(const PairLaneConstants& lanes, std::size_t i0, const std::uint3
                                 add(broadcast(f[i].p_over_d2), fj.sum_p)};
         const PairGeometryLanes g = pair_geometry(lanes, r);
         const __m512d ru = dot(r, u);
-        const Lanes3 force = force_terms(lanes, g, ru, sums);
+        const Lanes3 force = force_terms(lanes, r, g, ru, sums);
         _mm512_store_pd(gx[s] + b, force.x), _mm512_store_pd(gy[s] + b, force.y);
         _mm512_store_pd(gz[s] + b, force.z);
         _mm512_store_pd(rt[s] + b, rate_terms(g, ru));

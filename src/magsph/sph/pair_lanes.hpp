@@ -103,24 +103,23 @@ inline __m512d inverse_sqrt_lanes(const __m512d r2) noexcept {
   return y;
 }
 
-/// What both pair terms need of the eight pairs of i and idx[0..7], from r = r_ij (minimum
-/// image): 1/r (r^2 floored) and W'(r), as fluid_pair_term and concentration_pair_term take
-/// them.
+/// What both pair terms need of the eight pairs of i and idx[0..7] besides r = r_ij (minimum
+/// image) itself: 1/r (r^2 floored) and W'(r), as fluid_pair_term and concentration_pair_term
+/// take them. (r stays out of the record: GCC copied a record holding it through the stack,
+/// six 256-bit loads and stores a block.)
 struct PairGeometryLanes {
-  Lanes3 r;
   __m512d inv_r, wp;
 };
 inline PairGeometryLanes pair_geometry(const PairLaneConstants& c, const Lanes3& r) noexcept {
   const __m512d r2 = _mm512_max_pd(dot(r, r), c.r2_floor);
   const __m512d inv_r = inverse_sqrt_lanes(r2);
-  return {r, inv_r, kernel_derivative(c, mul(r2, inv_r))};
+  return {inv_r, kernel_derivative(c, mul(r2, inv_r))};
 }
 
 /// fluid_pair_term<false> of the eight pairs from their geometry, ru = r_ij . u with
 /// u = v_i - v_j, and the two pair sums.
-inline Lanes3 force_terms(const PairLaneConstants& c, const PairGeometryLanes& g, const __m512d ru,
-                          const PairSumLanes& sums) noexcept {
-  const Lanes3& r = g.r;
+inline Lanes3 force_terms(const PairLaneConstants& c, const Lanes3& r, const PairGeometryLanes& g,
+                          const __m512d ru, const PairSumLanes& sums) noexcept {
   const __m512d visc_term = mul(mul(mul(mul(c.visc, sums.sum_inv), ru), g.inv_r), g.inv_r);
   const __m512d scale = mul(mul(mul(sub(visc_term, sums.sum_p), g.wp), g.inv_r), c.inv_m);
   return {mul(r.x, scale), mul(r.y, scale), mul(r.z, scale)};
@@ -136,7 +135,7 @@ inline Lanes3 force_lanes(const PairLaneConstants& c, const Vec3 xi, const Vec3 
   const Lanes3 r = separations<Wrap>(c, xi, x, idx);
   const Lanes3 u = difference_lanes(vi, v, idx);
   const PairSumLanes sums = pair_sum_lanes(inv_di2, p_over_di2, idx, f);
-  return force_terms(c, pair_geometry(c, r), dot(r, u), sums);
+  return force_terms(c, r, pair_geometry(c, r), dot(r, u), sums);
 }
 
 /// continuity_pair_term of the eight pairs from their geometry and ru = r_ij . u.
@@ -160,7 +159,7 @@ force_and_rate_lanes(const PairLaneConstants& c, const Vec3 xi, const Vec3 vi, c
   const PairSumLanes sums = pair_sum_lanes(inv_di2, p_over_di2, idx, f);
   const PairGeometryLanes g = pair_geometry(c, r);
   const __m512d ru = dot(r, u);
-  return {force_terms(c, g, ru, sums), rate_terms(g, ru)};
+  return {force_terms(c, r, g, ru, sums), rate_terms(g, ru)};
 }
 
 /// concentration_pair_term of i and its eight neighbours idx[0..7], given their geometry;
@@ -168,12 +167,11 @@ force_and_rate_lanes(const PairLaneConstants& c, const Vec3 xi, const Vec3 vi, c
 struct ConcentrationLanes {
   Lanes3 to_i, to_j;
 };
-inline ConcentrationLanes concentration_lanes(const PairGeometryLanes& g, const double inv_di,
-                                              const __m512d inv_dj) noexcept {
+inline ConcentrationLanes concentration_lanes(const Lanes3& r, const PairGeometryLanes& g,
+                                              const double inv_di, const __m512d inv_dj) noexcept {
   const __m512d scale = mul(g.wp, g.inv_r);
   const __m512d a = mul(scale, inv_dj), b = mul(scale, broadcast(inv_di));
-  return {{mul(g.r.x, a), mul(g.r.y, a), mul(g.r.z, a)},
-          {mul(g.r.x, b), mul(g.r.y, b), mul(g.r.z, b)}};
+  return {{mul(r.x, a), mul(r.y, a), mul(r.z, a)}, {mul(r.x, b), mul(r.y, b), mul(r.z, b)}};
 }
 
 /// force_lanes and concentration_lanes of the same eight pairs, from one gather and one
@@ -193,7 +191,7 @@ force_and_concentration_lanes(const PairLaneConstants& c, const Vec3 xi, const V
   const PairSumLanes sums = pair_sum_lanes(inv_di2, p_over_di2, idx, f);
   const __m512d inv_dj = _mm512_i32gather_pd(load_indices(idx), inv_d, 8);
   const PairGeometryLanes g = pair_geometry(c, r);
-  return {force_terms(c, g, dot(r, u), sums), concentration_lanes(g, inv_di, inv_dj)};
+  return {force_terms(c, r, g, dot(r, u), sums), concentration_lanes(r, g, inv_di, inv_dj)};
 }
 
 } // namespace magsph::detail
