@@ -3,3 +3,6 @@
 # enough to end the suite alone if they started late. ctest starts the costliest first.
 set_tests_properties(SphereRotation.TorqueFreeSphereInShearTurnsAtHalfTheShearRate
                      PROPERTIES COST 600)
+set_tests_properties(
+  ChainRheology.AFieldTurningTheChainWithTheShearThinsTheSuspensionAndAgainstItThickens
+  PROPERTIES COST 190)

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "chain_setup.hpp"
 #include "magsph/diagnostics/chain_sampler.hpp"
 #include "magsph/magnetics/chain_analysis.hpp"
 #include "magsph/magnetics/field_protocol.hpp"
@@ -24,6 +25,8 @@ namespace magsph {
 namespace {
 
 using testing_support::measured;
+using testing_support::stiff_free_sound_speed;
+using testing_support::straight_chain;
 
 constexpr double kPi = std::numbers::pi;
 
@@ -42,28 +45,6 @@ double smallest_neighbour_gap(const Simulation& sim) {
   for (std::size_t k = 0; k + 1 < c.size(); ++k)
     gap = std::min(gap, norm(sim.box().separation(c[k + 1], c[k])) - 2.0);
   return gap;
-}
-
-/// n beads of radius 1 centred on \p centre along the unit vector \p axis, \p spacing apart,
-/// all in chain 0.
-std::vector<BeadSpec> straight_chain(int n, Vec3 centre, Vec3 axis, double spacing) {
-  std::vector<BeadSpec> beads;
-  for (int k = 0; k < n; ++k) {
-    BeadSpec b;
-    b.center = centre + axis * (spacing * (k - 0.5 * (n - 1)));
-    b.chain = 0;
-    beads.push_back(b);
-  }
-  return beads;
-}
-
-/// The sound speed 2 eta0 / (rho0 h) at which the sound bound of the time step equals the
-/// viscous one: the stiffest EOS that costs nothing (docs/MODEL.md, "Sound speed"). A Mach
-/// number of 0.1 is not enough at these Reynolds numbers (a sphere array's drag is 10% low at
-/// c_s = 0.5, the rotational drag of a chain 2%).
-/// Set explicitly (h = dx), so the tests do not depend on the default.
-void stiff_free_sound_speed(SimulationParams& p) {
-  p.fluid.sound_speed = 2.0 * p.fluid.eta0 / (p.fluid.rho0 * p.fluid.h_over_dx * p.fluid.dx);
 }
 
 /// The gap s at which the repulsion of eq. (6), F_rep tau / (e^(tau s) - 1), balances the
