@@ -30,4 +30,24 @@ inline void stiff_free_sound_speed(SimulationParams& p) {
   p.fluid.sound_speed = 2.0 * p.fluid.eta0 / (p.fluid.rho0 * p.fluid.h_over_dx * p.fluid.dx);
 }
 
+/// The quick preset's Couette cell (examples/paper/chain3_quick.toml): walls at z = 0 and 10,
+/// 10 x 5 periodic in x and y, a/dx = 2, rho0 = 1, the given eta0 and shear rate, the flow
+/// started as the undisturbed shear, stiff_free_sound_speed, one thread; a chain of 3 beads
+/// along x through the centre, \p spacing apart.
+inline SimulationParams chain_in_quick_cell(double eta0, double shear_rate, double spacing) {
+  SimulationParams p;
+  p.box.kind = BoxParams::Kind::Walls;
+  p.box.lx = 10.0;
+  p.box.ly = 5.0;
+  p.box.lz = 10.0;
+  p.fluid.dx = 0.5;
+  p.fluid.eta0 = eta0;
+  p.flow.shear_rate = shear_rate;
+  p.flow.initial = FlowParams::Initial::Shear;
+  stiff_free_sound_speed(p);
+  p.threads = 1;
+  p.beads.beads = straight_chain(3, {5.0, 2.5, 5.0}, {1.0, 0.0, 0.0}, spacing);
+  return p;
+}
+
 } // namespace magsph::testing_support

@@ -16,9 +16,8 @@
 namespace magsph {
 namespace {
 
+using testing_support::chain_in_quick_cell;
 using testing_support::measured;
-using testing_support::stiff_free_sound_speed;
-using testing_support::straight_chain;
 
 constexpr double kRatio = 0.16;    // gamma_dot / omega_H
 constexpr double kFraction = 0.4;  // omega_H / omega_c (free-draining), the paper's
@@ -27,25 +26,14 @@ constexpr double kReynolds = 0.16; // of the chain, l = 6a (the preset's: 0.044)
 /// The quick preset's cell and chain with the field rotating with (sense +1) or against (-1)
 /// the shear's vorticity.
 SimulationParams sheared_chain(int sense) {
-  SimulationParams p;
-  p.box.kind = BoxParams::Kind::Walls;
-  p.box.lx = 10.0;
-  p.box.ly = 5.0;
-  p.box.lz = 10.0;
-  p.fluid.dx = 0.5;
-  p.fluid.eta0 = 0.5;
-  stiff_free_sound_speed(p);
-  const MagneticScales s =
-      scales_from_groups(kRatio, kFraction, kReynolds, 3, p.fluid.rho0, p.fluid.eta0, 1.0);
-  p.flow.shear_rate = s.shear_rate;
-  p.flow.initial = FlowParams::Initial::Shear;
+  constexpr double kEta0 = 0.5, kRho0 = 1.0;
+  const MagneticScales s = scales_from_groups(kRatio, kFraction, kReynolds, 3, kRho0, kEta0, 1.0);
+  SimulationParams p = chain_in_quick_cell(kEta0, s.shear_rate, 2.004);
   p.magnetics.field = MagneticParams::Field::Rotating;
   p.magnetics.f0 = s.f0;
   p.magnetics.omega = s.omega_h;
   p.magnetics.plane = "xz";
   p.magnetics.sense = sense;
-  p.beads.beads = straight_chain(3, {5.0, 2.5, 5.0}, {1.0, 0.0, 0.0}, 2.004);
-  p.threads = 1;
   return p;
 }
 

@@ -24,6 +24,7 @@
 namespace magsph {
 namespace {
 
+using testing_support::chain_in_quick_cell;
 using testing_support::measured;
 using testing_support::stiff_free_sound_speed;
 using testing_support::straight_chain;
@@ -272,18 +273,7 @@ TEST(MagneticChains, FreeChainAboveTheCriticalFrequencyCannotFollowTheField) {
 /// A 3-bead chain along x at the centre of a 10 x 5 x 10 Couette cell (walls at z = 0, 10),
 /// eta0 = rho0 = 1, a/dx = 2, started in the undisturbed shear.
 SimulationParams chain_in_couette(double shear_rate, bool rigid) {
-  SimulationParams p;
-  p.box.kind = BoxParams::Kind::Walls;
-  p.box.lx = 10.0;
-  p.box.ly = 5.0;
-  p.box.lz = 10.0;
-  p.fluid.dx = 0.5;
-  p.fluid.eta0 = 1.0;
-  p.flow.shear_rate = shear_rate;
-  p.flow.initial = FlowParams::Initial::Shear;
-  stiff_free_sound_speed(p);
-  p.threads = 1;
-  p.beads.beads = straight_chain(3, {5.0, 2.5, 5.0}, {1.0, 0.0, 0.0}, rigid ? 2.0 : 2.004);
+  SimulationParams p = chain_in_quick_cell(1.0, shear_rate, rigid ? 2.0 : 2.004);
   if (rigid)
     for (BeadSpec& b : p.beads.beads)
       b.rigid_group = 0;
