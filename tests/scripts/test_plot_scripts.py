@@ -122,6 +122,21 @@ def checks(tmp):
     check(lines[0].startswith("18 of 36") and len(parts) == 2 and agree,
           f"stress parts over the phases both runs define: {want:.4f}, 0.8, wall 0.9: "
           f"{out.strip()}")
+    # plot_period_means.py over the same two runs: four whole periods each (the sample at t = 4P
+    # opens a fifth, left out). Over a whole period of 400 evenly spaced samples cos 2wt and
+    # sin 2wt average to round-off, so the wall gives 0.9 and pb's parts 0.1 and 0.8 in every
+    # period; pa's pressure part, blocked over the first half of each half turn, averages its
+    # second halves, 0.1 - 0.1/pi, as above.
+    out = run("plot_period_means.py", os.path.join(tmp, "pa"), os.path.join(tmp, "pb"),
+              "--labels", "pa", "pb", "--print", "--output", os.path.join(tmp, "pm.png"))
+    means = {line.split(":")[0]: [float(w) for w in line.split(":")[1].split(",")]
+             for line in out.splitlines() if ":" in line and not line.startswith("wrote")}
+    expect = {"pa  eta/eta0": 0.9, "pa  structure stress": want, "pa  viscous part": 0.8,
+              "pb  eta/eta0": 0.9, "pb  structure stress": 0.1, "pb  viscous part": 0.8}
+    check(set(means) == set(expect) and all(len(m) == 4 for m in means.values())
+          and all(abs(x - expect[k]) < 2e-3 for k, m in means.items() for x in m)
+          and os.path.exists(os.path.join(tmp, "pm.pdf")),
+          f"period means of the wall and of the stress parts, four periods: {out.strip()}")
     # A run with twice the field period, whose pressure part is 0.5 over its own first period
     # and 0.1 after: the default transient is one period of each run, so it gives 0.1 (with the
     # first run's period as its transient it would give about 0.16); with --periods, a
