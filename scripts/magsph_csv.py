@@ -87,6 +87,14 @@ def field_omega(run_dir):
     return float(omega) if isinstance(omega, (int, float)) and omega > 0 else None
 
 
+def field_period(run_dir):
+    """2pi/omega_H of a run; stops when the run has no rotating or oscillating field."""
+    omega = field_omega(run_dir)
+    if omega is None:
+        fail(f"{run_dir}: no config.resolved.toml with magnetics.omega > 0: no field period")
+    return 2 * math.pi / omega
+
+
 def whole_periods(t_first, t_last, period, n):
     """(start, end, n) of the last n whole field periods [k P, (k + n) P] inside the series
     (fewer, with a message, when the series is shorter; None when not one fits)."""

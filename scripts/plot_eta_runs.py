@@ -15,16 +15,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-from magsph_csv import columns, fail, field_omega, read_table, save, whole_periods  # noqa: E402
-
-
-def field_period(run_dir):
-    """2pi/omega_H of a run; stops when the run has no rotating or oscillating field."""
-    omega = field_omega(run_dir)
-    if omega is None:
-        fail(f"{run_dir}: no config.resolved.toml with magnetics.omega > 0: no field period to "
-             "scale the time by")
-    return 2 * math.pi / omega
+from magsph_csv import columns, fail, field_period, read_table, save, whole_periods  # noqa: E402
 
 
 def window(t, eta, period, periods):

@@ -4,8 +4,8 @@ where the run wrote stress_planes.csv, the means of its two parts over the same 
 structure stress, pressure_part, and the viscous part; samples with no plane clear of the beads
 are left out). One panel a quantity, one line a run, against the period number. The periods
 are counted from t = 0 in units of 2pi/omega_H (from each run's config.resolved.toml); a last
-period not yet whole (short by more than 1e-4 of a period) is left out. With --print the means are also printed, a line a run and
-quantity.
+period not yet whole (short by more than 1e-4 of a period) is left out. With --print the means
+are also printed, a line a run and quantity.
 
   /usr/bin/python3 scripts/plot_period_means.py RUN_DIR [RUN_DIR ...] --labels 1 2 \\
       --output period_means.png --print"""
@@ -18,7 +18,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-from magsph_csv import columns, fail, field_omega, read_table, save  # noqa: E402
+from magsph_csv import columns, fail, field_period, read_table, save  # noqa: E402
 
 
 def period_means(t, values, period):
@@ -39,10 +39,7 @@ def period_means(t, values, period):
 
 def run_means(run_dir):
     """{quantity: period means} of one run: eta/eta0 always, the stress parts when written."""
-    omega = field_omega(run_dir)
-    if omega is None:
-        fail(f"{run_dir}: no config.resolved.toml with magnetics.omega > 0: no field period")
-    period = 2 * math.pi / omega
+    period = field_period(run_dir)
     path = os.path.join(run_dir, "series.csv")
     t, eta = columns(read_table(path), path, "time", "eta_over_eta0")
     means = {"eta/eta0": period_means(t, eta, period)}
