@@ -162,13 +162,14 @@ SweepPlan plan_sweep(const SweepFile& sweep, std::optional<int> jobs) {
       const std::string path = (fs::path(p.dir) / "config.resolved.toml").string();
       SimulationParams here = load_config(path);
       const double wanted = resolved[k].time.end_time, had = here.time.end_time;
-      if (std::abs(wanted - had) > 1e-12 * std::max(std::abs(wanted), std::abs(had))) {
-        if (p.action == RunAction::Resume || wanted > had) {
-          p.end_time = wanted;
-          if (p.action == RunAction::Skip)
-            p.action = RunAction::Extend;
-          here.time.end_time = wanted; // not a difference to warn about
-        }
+      // A sweep takes a run further but never shortens it: a run taken past the file's end
+      // time by hand (`run --resume DIR --set time.end_time=...`) keeps its own, with a warning.
+      const bool later = wanted - had > 1e-12 * std::max(std::abs(wanted), std::abs(had));
+      if (later) {
+        p.end_time = wanted;
+        if (p.action == RunAction::Skip)
+          p.action = RunAction::Extend;
+        here.time.end_time = wanted; // not a difference to warn about
       }
       difference = first_difference(to_toml(here), to_toml(resolved[k]));
     } catch (const Error& e) {

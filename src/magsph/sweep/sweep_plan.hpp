@@ -29,8 +29,9 @@ struct PlannedRun {
   std::string dir; ///< output/name
   std::string log; ///< output/logs/name.log: the run's stdout and stderr
   RunAction action = RunAction::Start;
-  /// Resume and Extend: the sweep's time.end_time when the run's own differs from it (the
-  /// sweep's wins: `--resume DIR --set time.end_time=...`)
+  /// Resume and Extend: the sweep's time.end_time when it is later than the run's own
+  /// (`--resume DIR --set time.end_time=...`); a sweep never shortens a run, so an earlier one
+  /// leaves this empty and the run keeps its own end time, with a warning in the plan
   std::optional<double> end_time;
 };
 

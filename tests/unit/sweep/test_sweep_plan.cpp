@@ -112,23 +112,53 @@ jobs = 3
   EXPECT_TRUE(plan.warnings.empty());
 }
 
-TEST(SweepPlan, AFinishedRunOfAnotherConfigurationIsKeptWithAWarning) {
-  TempDir dir;
+/// A sweep file giving time.end_time = 0.002 [T] and a run directory of its one run, of the same
+/// configuration but with \p run_end_time as its own end time, whose run.toml says \p status
+/// (with a checkpoint); planned.
+SweepPlan plan_with_run(const TempDir& dir, const std::string& status,
+                        const std::string& run_end_time) {
   const SweepFile sweep = read_sweep_file(write_sweep(dir.path(), R"(base = "base.toml"
 [parameters]
 "fluid.eta0" = [0.5]
 )"));
   const fs::path run = dir.path() / "sweep" / "0000_eta0=0.5";
   fs::create_directories(run);
-  std::ofstream(run / "run.toml") << "status = \"completed\"\n";
-  std::ofstream(run / "config.resolved.toml")
-      << to_toml(load_config(sweep.base, {"fluid.eta0=0.5", "time.end_time=2.0"}));
-  const SweepPlan plan = plan_sweep(sweep);
+  std::ofstream(run / "run.toml") << "status = \"" << status << "\"\n";
+  std::ofstream(run / "checkpoint.h5") << "x";
+  std::ofstream(run / "config.resolved.toml") << to_toml(load_config(
+      sweep.base, {"fluid.eta0=0.5", "time.end_time=" + run_end_time, "run.threads=1"}));
+  return plan_sweep(sweep);
+}
+
+TEST(SweepPlan, AFinishedRunOfAnotherConfigurationIsKeptWithAWarning) {
+  TempDir dir;
+  const SweepPlan plan = plan_with_run(dir, "completed", "2.0");
   EXPECT_EQ(plan.runs[0].action, RunAction::Skip);
   ASSERT_EQ(plan.warnings.size(), 1u);
   EXPECT_NE(plan.warnings[0].find("[time] end_time = 2.0 in the run, end_time = 0.002 now"),
             std::string::npos)
       << plan.warnings[0];
+}
+
+TEST(SweepPlan, AnInterruptedRunIsResumedToTheFilesLaterEndTime) {
+  TempDir dir;
+  const SweepPlan plan = plan_with_run(dir, "interrupted", "0.001");
+  EXPECT_EQ(plan.runs[0].action, RunAction::Resume);
+  ASSERT_TRUE(plan.runs[0].end_time.has_value());
+  EXPECT_DOUBLE_EQ(*plan.runs[0].end_time, 0.002);
+  EXPECT_TRUE(plan.warnings.empty()) << plan.warnings[0];
+}
+
+TEST(SweepPlan, AnInterruptedRunTakenPastTheFilesEndTimeKeepsItsOwn) {
+  TempDir dir;
+  const SweepPlan plan = plan_with_run(dir, "interrupted", "2.0");
+  EXPECT_EQ(plan.runs[0].action, RunAction::Resume);
+  EXPECT_FALSE(plan.runs[0].end_time.has_value()) << *plan.runs[0].end_time;
+  ASSERT_EQ(plan.warnings.size(), 1u);
+  EXPECT_NE(plan.warnings[0].find("[time] end_time = 2.0 in the run, end_time = 0.002 now"),
+            std::string::npos)
+      << plan.warnings[0];
+  EXPECT_NE(plan.warnings[0].find("it is resumed as it is"), std::string::npos) << plan.warnings[0];
 }
 
 TEST(SweepPlan, TheRunDirectoryDecidesStartResumeOrSkip) {
