@@ -137,6 +137,27 @@ def checks(tmp):
           and all(abs(x - expect[k]) < 2e-3 for k, m in means.items() for x in m)
           and os.path.exists(os.path.join(tmp, "pm.pdf")),
           f"period means of the wall and of the stress parts, four periods: {out.strip()}")
+    # --fit-z on pb with a profile.csv whose v_x is 0.97 gamma_dot (z - 5) in the bins clear of
+    # the walls and the chain (z = 1.5..3.5, 6.5..8.5) and 0 at the wall and chain bins: the
+    # clear fluid shears at 0.97 gamma_dot in every period, and the viscous part per unit of it
+    # is 0.8 / 0.97 (a fit over all bins would give 0.49).
+    zs = [0.5 + k for k in range(10)]
+    with open(os.path.join(tmp, "pb", "profile.csv"), "w") as f:
+        f.write("step,time[T]," + ",".join(f"vx@z={z}[L T^-1]" for z in zs) + "\n")
+        for k in range(4 * 100 + 1):
+            t = 4 * (2 * math.pi / OMEGA) * k / 400
+            v = [SHEAR * (z - 5) * (0.97 if 1 < z < 4 or 6 < z < 9 else 0.0) for z in zs]
+            f.write(f"{k},{t!r}," + ",".join(repr(x) for x in v) + "\n")
+    out = run("plot_period_means.py", os.path.join(tmp, "pb"), "--labels", "pb", "--print",
+              "--fit-z", "1", "4", "6", "9", "--output", os.path.join(tmp, "pf.png"))
+    means = {line.split(":")[0]: [float(w) for w in line.split(":")[1].split(",")]
+             for line in out.splitlines() if ":" in line and not line.startswith("wrote")}
+    rate = means.get("pb  clear-fluid shear rate")
+    per = means.get("pb  viscous part per unit local rate")
+    check(rate is not None and per is not None and len(rate) == 4
+          and all(abs(x - 0.97) < 1e-9 for x in rate)
+          and all(abs(x - 0.8 / 0.97) < 2e-3 for x in per),
+          f"clear-fluid shear rate 0.97 and viscous part per unit of it 0.8/0.97: {out.strip()}")
     # A run with twice the field period, whose pressure part is 0.5 over its own first period
     # and 0.1 after: the default transient is one period of each run, so it gives 0.1 (with the
     # first run's period as its transient it would give about 0.16); with --periods, a
