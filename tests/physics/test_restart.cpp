@@ -37,6 +37,7 @@ reorder_every = 7
 every = 4
 checkpoint_every = 10
 snapshot_every = 8
+stress_profile = true
 [[beads.bead]]
 center = [2.1, 2.1, 2.1]
 radius = 1.0
@@ -82,8 +83,8 @@ protected:
     EXPECT_TRUE(resumed.warning.empty()) << resumed.warning;
   }
   void expect_same_outputs(const std::string& a, const std::string& b) const {
-    for (const char* f :
-         {"series.csv", "profile.csv", "beads.csv", "stress_planes.csv", "particles.xdmf"}) {
+    for (const char* f : {"series.csv", "profile.csv", "beads.csv", "stress_planes.csv",
+                          "stress_profile.csv", "particles.xdmf"}) {
       const std::string ta = read_text(root_ / a / f), tb = read_text(root_ / b / f);
       EXPECT_FALSE(ta.empty()) << f;
       EXPECT_EQ(ta, tb) << f << " differs";
@@ -141,24 +142,28 @@ TEST_P(Restart, WithDensityByContinuityStoppedAndResumedEqualsUninterrupted) {
 }
 
 TEST_P(Restart, AResumedRunWithoutAStressFileStartsOneAtTheResumeStep) {
-  // A run directory written before stress_planes.csv existed: the resumed run starts the file
-  // and its rows are those of an uninterrupted run from there on.
+  // A run directory written before stress_planes.csv existed, or before stress_profile was
+  // turned on: the resumed run starts the file and its rows are those of an uninterrupted run
+  // from there on.
   const JobResult full = run_job(job("full"));
   JobOptions first = job("split");
   first.stop_at_step = 23;
   ASSERT_TRUE(run_job(first).interrupted);
-  fs::remove(root_ / "split" / "stress_planes.csv");
+  for (const char* f : {"stress_planes.csv", "stress_profile.csv"})
+    fs::remove(root_ / "split" / f);
   JobOptions second = job("split");
   second.resume = true;
   ASSERT_FALSE(run_job(second).interrupted);
-  const std::string whole = read_text(root_ / "full" / "stress_planes.csv");
-  const std::string tail = read_text(root_ / "split" / "stress_planes.csv");
-  const std::size_t header = tail.find('\n') + 1;
-  ASSERT_GT(tail.size(), header);
-  EXPECT_EQ(tail.substr(0, header), whole.substr(0, header));
-  EXPECT_EQ(tail.rfind("\n24,", header), header - 1) << tail; // first row after step 23
-  EXPECT_NE(whole.find(tail.substr(header)), std::string::npos)
-      << "rows differ from the full run's";
+  for (const char* f : {"stress_planes.csv", "stress_profile.csv"}) {
+    const std::string whole = read_text(root_ / "full" / f);
+    const std::string tail = read_text(root_ / "split" / f);
+    const std::size_t header = tail.find('\n') + 1;
+    ASSERT_GT(tail.size(), header) << f;
+    EXPECT_EQ(tail.substr(0, header), whole.substr(0, header)) << f;
+    EXPECT_EQ(tail.rfind("\n24,", header), header - 1) << tail; // first row after step 23
+    EXPECT_NE(whole.find(tail.substr(header)), std::string::npos)
+        << f << ": rows differ from the full run's";
+  }
 }
 
 TEST_P(Restart, CorruptNewestCheckpointFallsBackToThePrevious) {

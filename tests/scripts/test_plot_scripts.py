@@ -7,7 +7,9 @@ deviation, and the rigid-chain law A - s B / ratio fitted to exact co-rotating p
 their A and B and predicts the counter-rotating ones, and the shear moment of a lattice at rest
 is 0.8822 at every fluid particle (solvent_moment.py), a checkerboard on a linear shear is the
 only velocity noise that velocity_noise.py sees, and stress parts averaged over the field
-phases that two runs both define are those phases' mean (stress_parts_by_phase.py). Run by
+phases that two runs both define are those phases' mean (stress_parts_by_phase.py), and a stress
+profile's planes averaged over the last field period give each plane's parts
+(plot_stress_profile.py). Run by
 ctest (label unit); exits non-zero on the first failure."""
 import math
 import os
@@ -158,6 +160,41 @@ def checks(tmp):
           and all(abs(x - 0.97) < 1e-9 for x in rate)
           and all(abs(x - 0.8 / 0.97) < 2e-3 for x in per),
           f"clear-fluid shear rate 0.97 and viscous part per unit of it 0.8/0.97: {out.strip()}")
+    # plot_stress_profile.py: five planes over four field periods; the structure stress is 0.5
+    # everywhere in the first three, then 0.05 at the two outer planes and 0.1 inside, plus
+    # 0.03 cos 2wt, and the viscous part 0.95 minus it; the middle plane is near a bead (NaN)
+    # over the first half of every half turn. Over the last period the means are 0.05 and 0.1
+    # (the oscillation averages out over the samples of whole half turns) and the sum 0.95 at
+    # every plane; over every sample the transient would show.
+    prof = os.path.join(tmp, "sp")
+    write_run(prof)
+    period = 2 * math.pi / OMEGA
+    zs = [1.0, 3.0, 5.0, 7.0, 9.0]
+    with open(os.path.join(prof, "stress_profile.csv"), "w") as f:
+        f.write("step,time[T]," + ",".join(f"pressure@z={z}" for z in zs) + ","
+                + ",".join(f"viscous@z={z}" for z in zs) + "\n")
+        for k in range(4 * 400 + 1):
+            t = 4 * period * k / 1600
+            base = [0.5] * 5 if t < 3 * period else [0.05, 0.1, 0.1, 0.1, 0.05]
+            sp = [b + 0.03 * math.cos(2 * OMEGA * t) for b in base]
+            if (OMEGA * t) % math.pi < math.pi / 2:
+                sp[2] = math.nan
+            f.write(f"{k},{t!r}," + ",".join(repr(x) for x in sp) + ","
+                    + ",".join(repr(0.95 - x) for x in sp) + "\n")
+    out = run("plot_stress_profile.py", prof, "--print", "--output", os.path.join(tmp, "sp.png"))
+    rows = [[float(w) for w in line.split()] for line in out.splitlines()
+            if line[:1].isdigit()]
+    want = [0.05, 0.1, 0.1, 0.1, 0.05]
+    check(len(rows) == 5 and all(abs(r[1] - w) < 2e-3 and abs(r[3] - 0.95) < 1e-9
+                                 for r, w in zip(rows, want))
+          and rows[2][4] < rows[1][4] and os.path.exists(os.path.join(tmp, "sp.pdf")),
+          f"stress profile over the last period: 0.05 at the outer planes, 0.1 inside, sum 0.95: "
+          f"{out.strip()}")
+    out = run("plot_stress_profile.py", prof, "--all", "--print", "--output",
+              os.path.join(tmp, "sp2.png"))
+    rows = [[float(w) for w in line.split()] for line in out.splitlines()
+            if line[:1].isdigit()]
+    check(len(rows) == 5 and rows[0][1] > 0.3, f"--all keeps the transient: {rows[0]}")
     # A run with twice the field period, whose pressure part is 0.5 over its own first period
     # and 0.1 after: the default transient is one period of each run, so it gives 0.1 (with the
     # first run's period as its transient it would give about 0.16); with --periods, a

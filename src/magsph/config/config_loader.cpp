@@ -247,6 +247,12 @@ SimulationParams read_params(ConfigReader& reader) {
   p.output.every = output.get("every", p.output.every, at_least(1.0));
   p.output.profile_bins = output.get("profile_bins", p.output.profile_bins, in_range(1, 100000));
   p.output.stress_planes = output.get("stress_planes", p.output.stress_planes, in_range(0, 1000));
+  p.output.stress_profile = output.get("stress_profile", p.output.stress_profile);
+  if (p.output.stress_profile && (p.output.stress_planes == 0 ||
+                                  p.box.kind != BoxParams::Kind::Walls || p.flow.shear_rate == 0.0))
+    output.issue("stress_profile",
+                 "needs output.stress_planes > 0, box.kind = \"walls\" and flow.shear_rate != 0 "
+                 "(the split is of the sheared fluid's stress across the planes)");
   p.output.progress_seconds = output.get("progress_seconds", p.output.progress_seconds, positive());
   p.output.checkpoint_every =
       output.get("checkpoint_every", p.output.checkpoint_every, non_negative());
@@ -416,6 +422,8 @@ std::string to_toml(const SimulationParams& p) {
   w.key("profile_bins", std::to_string(p.output.profile_bins), "bins of v_x(z), in [1, 100000]");
   w.key("stress_planes", std::to_string(p.output.stress_planes),
         "planes of the stress split (stress_planes.csv), in [0, 1000]; 0 = none");
+  w.key("stress_profile", p.output.stress_profile ? "true" : "false",
+        "also the split at each plane (stress_profile.csv)");
   w.key("progress_seconds", p.output.progress_seconds, "wall seconds between progress lines");
   w.key("checkpoint_every", std::to_string(p.output.checkpoint_every),
         "steps between checkpoints; 0 = only at the end");

@@ -194,6 +194,9 @@ struct OutputParams {
   /// Planes of constant z across which stress_planes.csv splits the fluid's shear stress into
   /// its pressure and viscous parts (walls with shear only; 0: the file is not written).
   int stress_planes = 16;
+  /// Also write stress_profile.csv: the split at each of those planes (NaN where a plane is
+  /// near a wall or a bead particle), to see how the structure stress varies across the gap.
+  bool stress_profile = false;
   double progress_seconds = 5.0;         ///< wall seconds between progress lines on stderr
   std::int64_t checkpoint_every = 10000; ///< steps between checkpoints (0: only at the end)
   /// Wall-clock minutes after which a checkpoint is written whatever the step (0: none on the

@@ -67,8 +67,9 @@ void ProfileSampler::sample(const Simulation& sim) {
   csv_.write(row);
 }
 
-StressPlanesSampler::StressPlanesSampler(const Simulation&, const std::string& path, int planes,
-                                         std::optional<std::int64_t> resume_step)
+StressPlanesSampler::StressPlanesSampler(const Simulation& sim, const std::string& path, int planes,
+                                         std::optional<std::int64_t> resume_step,
+                                         const std::string& profile_path)
     : planes_(planes),
       csv_(open_series(path,
                        {{"step", ""},
@@ -77,12 +78,27 @@ StressPlanesSampler::StressPlanesSampler(const Simulation&, const std::string& p
                         {"pressure_part", ""},
                         {"viscous_part", ""},
                         {"total", ""}},
-                       std::filesystem::exists(path) ? resume_step : std::nullopt)) {}
+                       std::filesystem::exists(path) ? resume_step : std::nullopt)) {
+  if (profile_path.empty())
+    return;
+  std::vector<CsvSeries::Column> c{{"step", ""}, {"time", "T"}};
+  for (const char* part : {"pressure", "viscous"})
+    for (int k = 0; k < planes; ++k)
+      c.push_back({fmt::format("{}@z={:.6g}", part, plane_height(sim, k, planes)), ""});
+  profile_.emplace(open_series(profile_path, std::move(c),
+                               std::filesystem::exists(profile_path) ? resume_step : std::nullopt));
+}
 
 void StressPlanesSampler::sample(const Simulation& sim) {
   const PlaneStress s = plane_stress(sim, planes_);
   csv_.write({static_cast<double>(sim.step_index()), sim.time(), static_cast<double>(s.planes),
               s.pressure, s.viscous, s.pressure + s.viscous});
+  if (profile_) {
+    std::vector<double> row{static_cast<double>(sim.step_index()), sim.time()};
+    row.insert(row.end(), s.pressure_at.begin(), s.pressure_at.end());
+    row.insert(row.end(), s.viscous_at.begin(), s.viscous_at.end());
+    profile_->write(row);
+  }
 }
 
 BeadSampler::BeadSampler(const Simulation&, const std::string& path,
@@ -130,8 +146,9 @@ std::vector<std::unique_ptr<Sampler>> default_samplers(const Simulation& sim,
                                                  resume_step));
   if (p.box.kind == BoxParams::Kind::Walls && p.flow.shear_rate != 0.0 &&
       p.output.stress_planes > 0)
-    out.push_back(std::make_unique<StressPlanesSampler>(sim, dir + "/stress_planes.csv",
-                                                        p.output.stress_planes, resume_step));
+    out.push_back(std::make_unique<StressPlanesSampler>(
+        sim, dir + "/stress_planes.csv", p.output.stress_planes, resume_step,
+        p.output.stress_profile ? dir + "/stress_profile.csv" : ""));
   if (!p.beads.beads.empty())
     out.push_back(std::make_unique<BeadSampler>(sim, dir + "/beads.csv", resume_step));
   for (const BeadSpec& b : p.beads.beads)

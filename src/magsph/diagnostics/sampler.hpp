@@ -52,13 +52,17 @@ private:
 /// file (written by an older version) starts one at the resume step.
 class StressPlanesSampler final : public Sampler {
 public:
+  /// With \p profile_path, also stress_profile.csv: step, time, then each plane's pressure
+  /// and viscous parts (`pressure@z=...`, `viscous@z=...`), NaN at a plane not used.
   StressPlanesSampler(const Simulation& sim, const std::string& path, int planes,
-                      std::optional<std::int64_t> resume_step = std::nullopt);
+                      std::optional<std::int64_t> resume_step = std::nullopt,
+                      const std::string& profile_path = "");
   void sample(const Simulation& sim) override;
 
 private:
   int planes_;
   CsvSeries csv_;
+  std::optional<CsvSeries> profile_;
 };
 
 /// beads.csv: one row per bead body (a bead, or a rigid group of beads) per sample: step,

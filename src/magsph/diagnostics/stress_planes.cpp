@@ -11,6 +11,11 @@
 
 namespace magsph {
 
+double plane_height(const Simulation& sim, int k, int planes) {
+  const double rc = sim.derived().r_cut, lz = sim.params().box.lz;
+  return planes == 1 ? 0.5 * lz : rc + k * (lz - 2.0 * rc) / (planes - 1);
+}
+
 PlaneStress plane_stress(const Simulation& sim, int planes) {
   const SimulationParams& prm = sim.params();
   if (prm.box.kind != BoxParams::Kind::Walls)
@@ -22,25 +27,32 @@ PlaneStress plane_stress(const Simulation& sim, int planes) {
   const VerletList& list = sim.neighbours();
   if (!list.split_by_kind())
     throw SetupError("plane_stress: the neighbour list was built without kinds");
-  const double rc = sim.derived().r_cut, lz = prm.box.lz;
+  const double rc = sim.derived().r_cut;
   const ParticleStore& s = sim.particles();
   const std::size_t n = s.size();
   // The planes used: of the requested ones, those with no boundary particle within r_cut (its
   // wall or bead pairs across the plane follow the no-slip rule, not eq. (1) between fluid
   // particles), in increasing z.
+  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  PlaneStress out;
   std::vector<double> z0;
+  std::vector<std::size_t> used; // index among the requested planes of each z0
   for (int k = 0; k < planes; ++k) {
-    const double z = planes == 1 ? 0.5 * lz : rc + k * (lz - 2.0 * rc) / (planes - 1);
+    const double z = plane_height(sim, k, planes);
     bool clear = true;
     for (std::size_t i = 0; i < n && clear; ++i)
       clear = s.kind[i] != Kind::Boundary || std::abs(s.x[i].z - z) >= rc;
-    if (clear)
+    out.z.push_back(z);
+    if (clear) {
       z0.push_back(z);
+      used.push_back(static_cast<std::size_t>(k));
+    }
   }
-  PlaneStress out;
   out.planes = static_cast<int>(z0.size());
+  out.pressure_at.assign(static_cast<std::size_t>(planes), kNaN);
+  out.viscous_at.assign(static_cast<std::size_t>(planes), kNaN);
   if (z0.empty()) {
-    out.pressure = out.viscous = std::numeric_limits<double>::quiet_NaN();
+    out.pressure = out.viscous = kNaN;
     return out;
   }
 
@@ -80,11 +92,17 @@ PlaneStress plane_stress(const Simulation& sim, int planes) {
     }
   }
 
-  double sp = 0.0, sv = 0.0;
-  for (std::size_t k = 0; k < z0.size(); ++k)
-    for (const std::vector<double>& local : parts)
-      sp += local[2 * k], sv += local[2 * k + 1];
   const double scale = prm.fluid.eta0 * prm.flow.shear_rate * prm.box.lx * prm.box.ly;
+  double sp = 0.0, sv = 0.0; // summed as before the per-plane parts, for the same digits
+  for (std::size_t k = 0; k < z0.size(); ++k) {
+    double pk = 0.0, vk = 0.0;
+    for (const std::vector<double>& local : parts) {
+      sp += local[2 * k], sv += local[2 * k + 1];
+      pk += local[2 * k], vk += local[2 * k + 1];
+    }
+    out.pressure_at[used[k]] = pk / scale;
+    out.viscous_at[used[k]] = vk / scale;
+  }
   out.pressure = sp / (out.planes * scale);
   out.viscous = sv / (out.planes * scale);
   return out;

@@ -10,6 +10,8 @@
 ///   the viscous term, the solvent's own stress.
 /// The same split as scripts/stress_planes.py, done in the run at every sample.
 
+#include <vector>
+
 #include "magsph/run/simulation.hpp"
 
 namespace magsph {
@@ -21,11 +23,18 @@ struct PlaneStress {
   /// eta0 gamma_dot (so that their sum compares with eta/eta0); NaN when no plane is clear.
   double pressure = 0.0;
   double viscous = 0.0;
+  /// Every requested plane, in increasing z: its height and its own two parts in the same
+  /// units (NaN at a plane not used).
+  std::vector<double> z, pressure_at, viscous_at;
 };
 
-/// The split over \p planes planes evenly spaced from z = r_cut to Lz - r_cut (one plane: at
-/// Lz/2), from the current positions and velocities with the densities and pressures of the
-/// last force evaluation. Requires walls and a shear rate; throws SetupError otherwise.
+/// Height of plane \p k of \p planes evenly spaced from z = r_cut to Lz - r_cut (one plane: at
+/// Lz/2).
+double plane_height(const Simulation& sim, int k, int planes);
+
+/// The split over \p planes planes at plane_height(), from the current positions and velocities
+/// with the densities and pressures of the last force evaluation. Requires walls and a shear rate;
+/// throws SetupError otherwise.
 PlaneStress plane_stress(const Simulation& sim, int planes);
 
 } // namespace magsph

@@ -56,6 +56,7 @@ void expect_same(const SimulationParams& a, const SimulationParams& b) {
   EXPECT_EQ(a.output.every, b.output.every);
   EXPECT_EQ(a.output.profile_bins, b.output.profile_bins);
   EXPECT_EQ(a.output.stress_planes, b.output.stress_planes);
+  EXPECT_EQ(a.output.stress_profile, b.output.stress_profile);
   EXPECT_EQ(a.output.progress_seconds, b.output.progress_seconds);
   EXPECT_EQ(a.output.checkpoint_every, b.output.checkpoint_every);
   EXPECT_EQ(a.output.checkpoint_minutes, b.output.checkpoint_minutes);
@@ -234,6 +235,28 @@ TEST(ConfigLoader, ShearNeedsWalls) {
   EXPECT_EQ(issue_of("[box]\nkind = \"periodic\"\n[flow]\nshear_rate = 1.0\n"),
             "cfg.toml:4:14: flow.shear_rate: must be 0 with box.kind = \"periodic\" (shear is "
             "driven by the walls) (got 1)");
+}
+
+TEST(ConfigLoader, StressProfileRoundTripsAndNeedsShearedWallsAndPlanes) {
+  SimulationParams p;
+  p.flow.shear_rate = 0.5;
+  p.output.stress_profile = true;
+  const std::string text = to_toml(p);
+  EXPECT_NE(text.find("stress_profile = true"), std::string::npos) << text;
+  EXPECT_TRUE(parse_config(text, "round_trip.toml").output.stress_profile);
+  EXPECT_FALSE(parse_config("", "empty.toml").output.stress_profile);
+  const std::string needs = "output.stress_profile: needs output.stress_planes > 0, box.kind = "
+                            "\"walls\" and flow.shear_rate != 0";
+  for (const std::string& bad : {
+           std::string("[flow]\nshear_rate = 0.5\n[output]\nstress_planes = 0\nstress_profile = "
+                       "true\n"),
+           std::string("[output]\nstress_profile = true\n"), // no shear
+       }) {
+    const auto msg = issue_of(bad);
+    EXPECT_NE(msg.find(needs), std::string::npos) << msg;
+    EXPECT_NE(msg.find("stress_profile"), std::string::npos) << msg;
+  }
+  EXPECT_EQ(issue_of("[output]\nstress_profile = true\n").rfind("cfg.toml:2:", 0), 0u);
 }
 
 TEST(ConfigLoader, DensityByContinuityRoundTripsAndExcludesShifting) {

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <random>
+#include <vector>
 
 #include "magsph/core/error.hpp"
 #include "magsph/diagnostics/fluid_measures.hpp"
@@ -76,12 +77,23 @@ TEST(PlaneStress, AShearedLatticeCarriesTheLatticeMomentAndNoPressureStress) {
   EXPECT_NEAR(expected, 0.9517, 1e-4);
   EXPECT_NEAR(s.viscous, expected, 1e-9);
   EXPECT_NEAR(s.pressure, 0.0, 1e-9);
+  // Plane by plane too: the undisturbed shear is the same across every plane.
+  ASSERT_EQ(s.z.size(), 8u);
+  ASSERT_EQ(s.viscous_at.size(), 8u);
+  for (int k = 0; k < 8; ++k) {
+    EXPECT_EQ(s.z[k], plane_height(sim, k, 8));
+    EXPECT_NEAR(s.viscous_at[k], expected, 1e-9) << "plane " << k;
+    EXPECT_NEAR(s.pressure_at[k], 0.0, 1e-9) << "plane " << k;
+  }
+  EXPECT_NEAR(s.z[0], sim.derived().r_cut, 1e-12);
+  EXPECT_NEAR(s.z[7], 6.0 - sim.derived().r_cut, 1e-12);
 }
 
 /// Wall viscosity and the two parts of the plane stress, averaged over 100 samples 10 steps
 /// apart after 300 steps of a disordered Couette flow, with particle shifting \p shifting.
 struct CouetteParts {
   double wall = 0.0, pressure = 0.0, viscous = 0.0;
+  std::vector<double> total_at; ///< each plane's pressure + viscous part
 };
 CouetteParts steady_couette_parts(double shifting) {
   SimulationParams p = couette(0.2);
@@ -96,6 +108,9 @@ CouetteParts steady_couette_parts(double shifting) {
     sim.advance(10);
     const PlaneStress s = plane_stress(sim, 8);
     m.wall += wall_shear(sim).eta_over_eta0, m.pressure += s.pressure, m.viscous += s.viscous;
+    m.total_at.resize(s.z.size());
+    for (std::size_t plane = 0; plane < s.z.size(); ++plane)
+      m.total_at[plane] += (s.pressure_at[plane] + s.viscous_at[plane]) / samples;
   }
   m.wall /= samples, m.pressure /= samples, m.viscous /= samples;
   return m;
@@ -109,6 +124,12 @@ TEST(PlaneStress, OverASteadyCouetteFlowThePartsAddUpToTheWallViscosity) {
   const CouetteParts m = steady_couette_parts(0.0);
   EXPECT_NEAR(m.pressure + m.viscous, m.wall, 0.005 * m.wall);
   EXPECT_GT(std::abs(m.pressure), 1e-3) << "a disordered fluid's pressure term carries some stress";
+  // Momentum balance holds plane by plane: each plane's own time-averaged stress is the wall's,
+  // to the same 0.5% (measured: 1.0433 at the lowest plane to 1.0396 at the highest against
+  // 1.0420, a slope in z left by the fluid's momentum change over these 1000 steps).
+  ASSERT_EQ(m.total_at.size(), 8u);
+  for (std::size_t k = 0; k < m.total_at.size(); ++k)
+    EXPECT_NEAR(m.total_at[k], m.wall, 0.005 * m.wall) << "plane " << k;
 }
 
 TEST(PlaneStress, ParticleShiftingTakesTheStructureStressOutOfACouetteFlow) {
@@ -134,6 +155,16 @@ TEST(PlaneStress, PlanesNearABeadAreLeftOutAndNoneLeftGivesNaN) {
   const PlaneStress s = plane_stress(sim, 8);
   EXPECT_GT(s.planes, 0);
   EXPECT_LT(s.planes, 8);
+  // The planes left out are NaN in the per-plane parts; the mean is that of the others.
+  int finite = 0;
+  double sum = 0.0;
+  for (std::size_t k = 0; k < s.viscous_at.size(); ++k) {
+    EXPECT_EQ(std::isnan(s.viscous_at[k]), std::isnan(s.pressure_at[k])) << "plane " << k;
+    if (!std::isnan(s.viscous_at[k]))
+      ++finite, sum += s.viscous_at[k];
+  }
+  EXPECT_EQ(finite, s.planes);
+  EXPECT_NEAR(sum / finite, s.viscous, 1e-12);
 }
 
 TEST(PlaneStress, NeedsWallsAndAShearRate) {
