@@ -248,8 +248,7 @@ SimulationParams read_params(ConfigReader& reader) {
   p.output.profile_bins = output.get("profile_bins", p.output.profile_bins, in_range(1, 100000));
   p.output.stress_planes = output.get("stress_planes", p.output.stress_planes, in_range(0, 1000));
   p.output.stress_profile = output.get("stress_profile", p.output.stress_profile);
-  if (p.output.stress_profile && (p.output.stress_planes == 0 ||
-                                  p.box.kind != BoxParams::Kind::Walls || p.flow.shear_rate == 0.0))
+  if (p.output.stress_profile && !writes_stress_planes(p))
     output.issue("stress_profile",
                  "needs output.stress_planes > 0, box.kind = \"walls\" and flow.shear_rate != 0 "
                  "(the split is of the sheared fluid's stress across the planes)");

@@ -224,4 +224,11 @@ struct SimulationParams {
   int threads = 0; ///< OpenMP threads; 0 = the OpenMP default
 };
 
+/// Whether a run writes stress_planes.csv: the split is of a wall-sheared fluid's stress, over
+/// at least one plane (stress_profile.csv needs it too).
+inline bool writes_stress_planes(const SimulationParams& p) noexcept {
+  return p.box.kind == BoxParams::Kind::Walls && p.flow.shear_rate != 0.0 &&
+         p.output.stress_planes > 0;
+}
+
 } // namespace magsph

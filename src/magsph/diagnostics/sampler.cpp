@@ -33,6 +33,14 @@ std::vector<CsvSeries::Column> profile_columns(const Simulation& sim, int bins) 
   return c;
 }
 
+/// open_series(), except that a file the run directory lacks (written by an older version, or
+/// turned on at the resume) is started afresh rather than resumed.
+CsvSeries open_series_or_start(const std::string& path, std::vector<CsvSeries::Column> columns,
+                               std::optional<std::int64_t> resume_step) {
+  return open_series(path, std::move(columns),
+                     std::filesystem::exists(path) ? resume_step : std::nullopt);
+}
+
 } // namespace
 
 CsvSeries open_series(const std::string& path, std::vector<CsvSeries::Column> columns,
@@ -70,23 +78,21 @@ void ProfileSampler::sample(const Simulation& sim) {
 StressPlanesSampler::StressPlanesSampler(const Simulation& sim, const std::string& path, int planes,
                                          std::optional<std::int64_t> resume_step,
                                          const std::string& profile_path)
-    : planes_(planes),
-      csv_(open_series(path,
-                       {{"step", ""},
-                        {"time", "T"},
-                        {"planes", ""},
-                        {"pressure_part", ""},
-                        {"viscous_part", ""},
-                        {"total", ""}},
-                       std::filesystem::exists(path) ? resume_step : std::nullopt)) {
+    : planes_(planes), csv_(open_series_or_start(path,
+                                                 {{"step", ""},
+                                                  {"time", "T"},
+                                                  {"planes", ""},
+                                                  {"pressure_part", ""},
+                                                  {"viscous_part", ""},
+                                                  {"total", ""}},
+                                                 resume_step)) {
   if (profile_path.empty())
     return;
   std::vector<CsvSeries::Column> c{{"step", ""}, {"time", "T"}};
   for (const char* part : {"pressure", "viscous"})
     for (int k = 0; k < planes; ++k)
       c.push_back({fmt::format("{}@z={:.6g}", part, plane_height(sim, k, planes)), ""});
-  profile_.emplace(open_series(profile_path, std::move(c),
-                               std::filesystem::exists(profile_path) ? resume_step : std::nullopt));
+  profile_.emplace(open_series_or_start(profile_path, std::move(c), resume_step));
 }
 
 void StressPlanesSampler::sample(const Simulation& sim) {
@@ -144,8 +150,7 @@ std::vector<std::unique_ptr<Sampler>> default_samplers(const Simulation& sim,
   const SimulationParams& p = sim.params();
   out.push_back(std::make_unique<ProfileSampler>(sim, dir + "/profile.csv", p.output.profile_bins,
                                                  resume_step));
-  if (p.box.kind == BoxParams::Kind::Walls && p.flow.shear_rate != 0.0 &&
-      p.output.stress_planes > 0)
+  if (writes_stress_planes(p))
     out.push_back(std::make_unique<StressPlanesSampler>(
         sim, dir + "/stress_planes.csv", p.output.stress_planes, resume_step,
         p.output.stress_profile ? dir + "/stress_profile.csv" : ""));
