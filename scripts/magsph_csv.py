@@ -46,6 +46,15 @@ def columns(table, path, *names):
     return [table[name] for name in names]
 
 
+def z_columns(table, path, prefix):
+    """[(z, column name)] of a table's columns named prefix + z ("vx@z=0.75",
+    "pressure@z=1.5"), in increasing z; stops when there is none."""
+    found = sorted((float(name[len(prefix):]), name) for name in table if name.startswith(prefix))
+    if not found:
+        fail(f"{path} has no {prefix}... columns")
+    return found
+
+
 def read_config(run_dir):
     """A run's config.resolved.toml as a dict (tomllib, Python >= 3.11)."""
     path = os.path.join(run_dir, "config.resolved.toml")

@@ -25,7 +25,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 from magsph_csv import (columns, config_value, fail, field_period, read_config,  # noqa: E402
-                        read_table, save)
+                        read_table, save, z_columns)
 
 
 def period_means(t, values, period):
@@ -59,8 +59,8 @@ def clear_fluid_rate(run_dir, period, ranges):
     centres lie in one of the (z0, z1) ranges, over flow.shear_rate."""
     path = os.path.join(run_dir, "profile.csv")
     table = read_table(path)
-    bins = sorted((float(name[len("vx@z="):]), name) for name in table if name.startswith("vx@z="))
-    chosen = [(z, name) for z, name in bins if any(z0 <= z <= z1 for z0, z1 in ranges)]
+    chosen = [(z, name) for z, name in z_columns(table, path, "vx@z=")
+              if any(z0 <= z <= z1 for z0, z1 in ranges)]
     if len(chosen) < 2:
         fail(f"{path}: {len(chosen)} profile bins within --fit-z {ranges}; a line needs two")
     t = columns(table, path, "time")[0]

@@ -18,16 +18,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-from magsph_csv import fail, field_omega, read_table, save, whole_periods  # noqa: E402
-
-
-def plane_columns(table, path, part):
-    """[(z, column name)] of one part's columns (`pressure@z=...`), in increasing z."""
-    prefix = part + "@z="
-    found = sorted((float(name[len(prefix):]), name) for name in table if name.startswith(prefix))
-    if not found:
-        fail(f"{path} has no {prefix}... columns")
-    return found
+from magsph_csv import fail, field_omega, read_table, save, whole_periods, z_columns  # noqa: E402
 
 
 def window_mean(t, values, start, end):
@@ -57,7 +48,7 @@ def main():
     t = table.get("time", [])
     if len(t) < 1:
         fail(f"{path} has no samples")
-    pressure, viscous = plane_columns(table, path, "pressure"), plane_columns(table, path, "viscous")
+    pressure, viscous = z_columns(table, path, "pressure@z="), z_columns(table, path, "viscous@z=")
     if [z for z, _ in pressure] != [z for z, _ in viscous]:
         fail(f"{path}: the pressure and viscous columns are not at the same planes")
 
