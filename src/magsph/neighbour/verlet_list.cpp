@@ -283,6 +283,7 @@ void VerletList::build(std::span<const Vec3> x, int threads, std::span<const Kin
               index_.begin() + (block[t] == 0 ? 0 : offset_[block[t]]));
   pairs_ = pairs, max_row_ = longest;
   split_by_kind_ = !kind.empty();
+  has_boundary_ = std::find(kind.begin(), kind.end(), Kind::Boundary) != kind.end();
   moved_ = deviated_ = sheared_ = 0.0;
   ++builds_;
 }

@@ -78,6 +78,9 @@ public:
   static constexpr std::size_t kRowCost = 6;
   /// Whether the last build was given the kinds (otherwise every row is all "fluid").
   bool split_by_kind() const noexcept { return split_by_kind_; }
+  /// Whether the last build was given a boundary particle: without one no row lists a
+  /// boundary neighbour and there is no boundary density to sum.
+  bool has_boundary() const noexcept { return has_boundary_; }
   std::size_t size() const noexcept { return offset_.empty() ? 0 : offset_.size() - 1; }
   std::size_t pair_count() const noexcept { return pairs_; }
   double cutoff() const noexcept { return cutoff_; }
@@ -90,6 +93,7 @@ private:
   double cutoff_, skin_;
   double moved_ = 0.0, deviated_ = 0.0, sheared_ = 0.0;
   bool split_by_kind_ = false;
+  bool has_boundary_ = false;
   std::int64_t builds_ = 0;
   std::size_t pairs_ = 0, max_row_ = 0;
   std::vector<std::uint32_t> offset_;      ///< size N+1, in 16-bit words

@@ -9,6 +9,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace magsph {
@@ -43,6 +44,8 @@ Simulation::Simulation(const SimulationParams& params, InitialState state)
   }
   build_list_and_split();
   compute_forces(time_);
+  if (continuity())
+    advance_density();
 }
 
 bool Simulation::continuity() const noexcept {
@@ -60,8 +63,6 @@ void Simulation::compute_forces(double t) {
   const SphFluid::ConcentrationOutput gradient{shift_, &shift_scratch_};
   fluid_.compute_forces(list_, surfaces_, store_, scratch_,
                         params_.fluid.shifting > 0.0 ? &gradient : nullptr, rate_);
-  if (continuity())
-    advance_density();
   const Vec3 g = params_.flow.body_force;
   if (norm2(g) > 0.0) {
     const std::size_t n = store_.size();
@@ -76,9 +77,9 @@ void Simulation::compute_forces(double t) {
 
 void Simulation::advance_density() {
   // Leapfrog, as velocity Verlet's two half kicks of d amount to: the pass at x(n) took
-  // d(n - 1/2) and gave dd/dt(n), so d(n + 1/2) = d(n - 1/2) + dt dd/dt(n); the first pass, at
-  // x(0) with the summed d(0), takes half a step.
-  const double step = density_integrated_ ? dt_ : 0.5 * dt_;
+  // d(n - 1/2) and gave dd/dt(n), so d(n + 1/2) = d(n - 1/2) + dt dd/dt(n), in step()'s final
+  // kick; the first pass, at x(0) with the summed d(0), takes half a step, here.
+  const double step = 0.5 * dt_;
   const std::size_t n = store_.size();
   double* d = store_.d.data();
   const double* rate = rate_.data();
@@ -111,23 +112,31 @@ void Simulation::step() {
   // and with what they move beyond the walls' shear u (none without walls), |v - u(x)|, plus
   // the shear's rate for the pairs' relative motion.
   const ReferenceShear shear = reference_shear();
-  double vmax2 = 0.0, deviation2 = 0.0, normal_speed = 0.0;
-
   // Kick and drift: v(n+1/2) = v + dt/2 a(n), x += dt v(n+1/2). The forces are then evaluated
   // with v(n+1/2) (Groot-Warren lambda = 1/2): a predictor v + dt a(n) would halve the stable
-  // viscous time step (docs/MODEL.md, "Time integration").
+  // viscous time step (docs/MODEL.md, "Time integration"). Without walls u = 0 and the rate is
+  // 0: the deviation is the whole motion and the normal speed unused, so that loop skips both.
+  const auto kick_and_drift = [&]<bool Walls>() {
+    double vmax2 = 0.0, deviation2 = 0.0, normal_speed = 0.0;
 #pragma omp parallel for schedule(static) reduction(max                                            \
                                                     : vmax2, deviation2, normal_speed)             \
     num_threads(scratch_.threads())
-  for (std::size_t i = 0; i < n; ++i) {
-    if (kind[i] != Kind::Fluid)
-      continue;
-    v[i] += h * a[i];
-    x[i] = box_.wrap(x[i] + dt_ * v[i]);
-    vmax2 = std::max(vmax2, norm2(v[i]));
-    deviation2 = std::max(deviation2, norm2(v[i] - shear.velocity(x[i])));
-    normal_speed = std::max(normal_speed, std::abs(dot(v[i], shear.normal)));
-  }
+    for (std::size_t i = 0; i < n; ++i) {
+      if (kind[i] != Kind::Fluid)
+        continue;
+      v[i] += h * a[i];
+      x[i] = box_.wrap(x[i] + dt_ * v[i]);
+      vmax2 = std::max(vmax2, norm2(v[i]));
+      if constexpr (Walls) {
+        deviation2 = std::max(deviation2, norm2(v[i] - shear.velocity(x[i])));
+        normal_speed = std::max(normal_speed, std::abs(dot(v[i], shear.normal)));
+      }
+    }
+    return std::array{vmax2, Walls ? deviation2 : vmax2, normal_speed};
+  };
+  const auto [vmax2, deviation2, normal_speed] = shear.from_walls
+                                                     ? kick_and_drift.template operator()<true>()
+                                                     : kick_and_drift.template operator()<false>();
   // Rigid bodies the same way; their particles follow the rigid motion exactly. Each half
   // kick is followed by the lubrication over that half step, solved semi-implicitly with the
   // kicked velocities (paper §II C): kick-then-solve gives the exact terminal velocity F/|f|
@@ -150,11 +159,24 @@ void Simulation::step() {
 
   compute_forces(time_ + dt_);
 
-  // Final kick: v(n+1) = v(n+1/2) + dt/2 a(n+1); bodies from the gathered force and torque.
+  // Final kick: v(n+1) = v(n+1/2) + dt/2 a(n+1), and by continuity the density's leapfrog step
+  // d(n + 3/2) = d(n + 1/2) + dt dd/dt(n+1) in the same loop (advance_density); bodies from the
+  // gathered force and torque.
+  if (continuity()) {
+    double* d = store_.d.data();
+    const double* rate = rate_.data();
 #pragma omp parallel for schedule(static) num_threads(scratch_.threads())
-  for (std::size_t i = 0; i < n; ++i)
-    if (kind[i] == Kind::Fluid)
-      v[i] += h * a[i];
+    for (std::size_t i = 0; i < n; ++i)
+      if (kind[i] == Kind::Fluid) {
+        d[i] += dt_ * rate[i];
+        v[i] += h * a[i];
+      }
+  } else {
+#pragma omp parallel for schedule(static) num_threads(scratch_.threads())
+    for (std::size_t i = 0; i < n; ++i)
+      if (kind[i] == Kind::Fluid)
+        v[i] += h * a[i];
+  }
   bodies_.kick(h);
   lubricate(h);
   bodies_.place(store_, surfaces_, box_);

@@ -109,7 +109,8 @@ private:
   void shift_fluid();
   /// fluid.density = "continuity": whether the fluid's densities are integrated.
   bool continuity() const noexcept;
-  /// Advances the fluid's densities by the rate of the force pass just done.
+  /// The first half step of the fluid's densities by continuity, from the first force pass's
+  /// rate (step() takes the whole steps in its final kick).
   void advance_density();
   /// Builds the list and sets the pair passes' row split from it.
   void build_list_and_split();

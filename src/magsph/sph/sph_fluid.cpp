@@ -233,9 +233,10 @@ fluid_row_lanes(const FluidPairConstants c, std::size_t i, std::span<const std::
 /// image (far_from_periodic_faces) and \p Wrapped for the others: the pass is instantiated
 /// for it, and both are called directly.
 template <auto Plain, auto Wrapped> struct RowKernels {
-  static RowSums row(bool plain, const FluidPairConstants& c, std::size_t i,
-                     std::span<const std::uint32_t> row, const Vec3* x, const Vec3* v,
-                     const PairFactors* f, Vec3* out, const GradientRow& grad, double* rate_out) {
+  [[gnu::always_inline]] static RowSums row(bool plain, const FluidPairConstants& c, std::size_t i,
+                                            std::span<const std::uint32_t> row, const Vec3* x,
+                                            const Vec3* v, const PairFactors* f, Vec3* out,
+                                            const GradientRow& grad, double* rate_out) {
     return plain ? Plain(c, i, row, x, v, f, out, grad, rate_out)
                  : Wrapped(c, i, row, x, v, f, out, grad, rate_out);
   }
@@ -305,6 +306,11 @@ void SphFluid::compute_boundary_density(const VerletList& list, ParticleStore& s
   const Kind* kind = s.kind.data();
   double* d = s.d.data();
   const double w0 = kernel_.self_value();
+  if (!list.has_boundary()) { // a fluid alone: only the pressures of its integrated densities
+#pragma omp parallel num_threads(scratch.threads())
+    pressures(s);
+    return;
+  }
 
 #pragma omp parallel num_threads(scratch.threads())
   {

@@ -101,8 +101,24 @@ TEST(VerletList, RowsListFluidNeighboursFirstThenBoundaryOnesEachAscending) {
     boundary_entries += boundary.size();
   }
   EXPECT_GT(boundary_entries, list.pair_count() / 4); // a third of the particles are boundary
+  EXPECT_TRUE(list.has_boundary());
   list.build(x);
   EXPECT_FALSE(list.split_by_kind());
+  EXPECT_FALSE(list.has_boundary());
+}
+
+TEST(VerletList, SaysWhetherItWasBuiltWithABoundaryParticle) {
+  // The continuity pass skips its boundary rows on has_boundary() alone: one boundary
+  // particle among fluid must count, and a fluid alone must not.
+  const Box box({3.0, 3.0, 3.0}, {true, true, true});
+  const auto x = random_points({0, 0, 0}, {3, 3, 3}, 200, 11);
+  std::vector<Kind> kind(x.size(), Kind::Fluid);
+  VerletList list(box, 0.9, 0.1);
+  list.build(x, 1, kind);
+  EXPECT_FALSE(list.has_boundary());
+  kind.back() = Kind::Boundary;
+  list.build(x, 1, kind);
+  EXPECT_TRUE(list.has_boundary());
 }
 
 TEST(VerletList, NeighboursMoreThan65535SlotsAwayAreStoredInFull) {

@@ -166,6 +166,32 @@ TEST(BoundaryDensity, SumsTheBoundaryParticlesAndKeepsTheFluids) {
   }
 }
 
+TEST(BoundaryDensity, WithoutBoundaryParticlesSetsThePressuresOfTheFluidsDensities) {
+  // The shortcut for a fluid alone (VerletList::has_boundary): no row is visited, and every
+  // particle's factors still come from its own (integrated) density.
+  const Simulation sim(sheared_box(BoxParams::Kind::Periodic));
+  for (const int threads : {1, 2}) {
+    ParticleStore s = sim.particles();
+    const VerletList list = fresh_list(sim, s, threads);
+    ASSERT_FALSE(list.has_boundary());
+    ThreadScratch scratch;
+    scratch.resize(threads, s.size());
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      s.d[i] = 7.0 + 1e-3 * static_cast<double>(i % 5);
+      s.factors[i] = {-1.0, -1.0};
+    }
+    sim.fluid().compute_boundary_density(list, s, scratch);
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      ASSERT_EQ(s.d[i], 7.0 + 1e-3 * static_cast<double>(i % 5)) << i;
+      const double inv_d2 = 1.0 / (s.d[i] * s.d[i]);
+      ASSERT_EQ(s.factors[i].inv_d2, inv_d2) << i;
+      ASSERT_EQ(s.factors[i].p_over_d2,
+                sim.fluid().eos().pressure(sim.derived().mass * s.d[i]) * inv_d2)
+          << i;
+    }
+  }
+}
+
 /// How far the integrated densities of the disordered fluid between sliding walls part from
 /// the summed ones over a time of 400 default steps taken at dt_safety \p f: the integrated
 /// d(n + 1/2), half a step ahead of the positions, against the mean of the summed d(n) and
