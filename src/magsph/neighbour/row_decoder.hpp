@@ -73,4 +73,22 @@ inline std::size_t decode_row_words(const std::uint16_t* u, const std::uint16_t*
   return m;
 }
 
+/// The number of entries in the words [\p u, \p end) of a row, without decoding it: a word
+/// each, less two for each escape (a row without a zero word holds none).
+inline std::size_t count_row_entries(const std::uint16_t* u,
+                                     const std::uint16_t* const end) noexcept {
+  const auto words = static_cast<std::size_t>(end - u);
+  std::uint16_t smallest = 0xffff;
+  for (const std::uint16_t* w = u; w != end; ++w)
+    smallest = *w < smallest ? *w : smallest;
+  if (smallest != 0)
+    return words;
+  std::size_t m = 0;
+  while (u != end) {
+    u += *u == 0 ? 3 : 1;
+    ++m;
+  }
+  return m;
+}
+
 } // namespace magsph

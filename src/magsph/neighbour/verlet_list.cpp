@@ -299,15 +299,25 @@ std::vector<std::size_t> VerletList::balanced_split(int team) const {
   if (n == 0)
     return {};
   const auto parts = static_cast<std::size_t>(team < 1 ? 1 : team);
-  const auto work = [&](std::size_t i) { return std::uint64_t{offset_[i]} + kRowCost * i; };
+  // The work before row i, in half entries: its entries and its row cost, an escape (a pair
+  // across a periodic face, three words) counted as one and a half entries, as measured
+  // (docs/PERFORMANCE.md, "Where the two threads lose"): its j lies at the far end of the arrays.
+  std::vector<std::uint64_t> before(n + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint16_t* u = index_.data() + offset_[i];
+    const std::size_t words = offset_[i + 1] - offset_[i];
+    const std::size_t entries = count_row_entries(u, u + words);
+    before[i + 1] = before[i] + 2 * (kRowCost + entries) + (words - entries) / 2;
+  }
   std::vector<std::size_t> bounds(parts + 1, n);
   bounds[0] = 0;
   for (std::size_t t = 1; t < parts; ++t) { // the first row at which thread t's share begins
-    const std::uint64_t target = work(n) * t / parts;
+    // Rounded down to whole entries: a list without escapes is cut where its words cut it.
+    const std::uint64_t target = 2 * (before[n] * t / (2 * parts));
     std::size_t lo = bounds[t - 1], hi = n;
     while (lo < hi) {
       const std::size_t mid = lo + (hi - lo) / 2;
-      if (work(mid) < target)
+      if (before[mid] < target)
         lo = mid + 1;
       else
         hi = mid;

@@ -70,11 +70,14 @@ public:
   /// The longest row.
   std::size_t max_row() const noexcept { return max_row_; }
   /// Bounds (team + 1, from 0 to size()) that cut the rows into \p team contiguous ranges of
-  /// equal work, a row counted as its words plus kRowCost: a half list lists each pair in the
+  /// equal work, a row counted as its entries plus kRowCost: a half list lists each pair in the
   /// row of its lower index, so the even split gives the first thread the pairs across the
-  /// middle of the order and across the periodic faces (ThreadScratch::set_split).
+  /// middle of the order and across the periodic faces (ThreadScratch::set_split). Entries, not
+  /// words: the pairs across a periodic face are escapes of three words each, all in the first
+  /// thread's rows, and counted as words they had left it 5% fewer pairs than the second in
+  /// the 10^5-particle bench.
   std::vector<std::size_t> balanced_split(int team) const;
-  /// A row's fixed cost in the passes (decode, set-up, sums), in words of the list.
+  /// A row's fixed cost in the passes (decode, set-up, sums), in entries of the list.
   static constexpr std::size_t kRowCost = 6;
   /// Whether the last build was given the kinds (otherwise every row is all "fluid").
   bool split_by_kind() const noexcept { return split_by_kind_; }

@@ -81,5 +81,22 @@ TEST(RowDecoder, SeveralEscapesTogetherAndApart) {
   EXPECT_EQ(decode(all, 7), all.entries);
 }
 
+TEST(RowDecoder, CountsARowsEntriesWithoutDecodingIt) {
+  // count_row_entries, which the balanced split takes, against the decoder: rows without
+  // escapes, with escapes here and there, and escapes whose index words are zero themselves.
+  std::mt19937_64 rng(4);
+  const std::vector<std::vector<std::size_t>> cases = {{}, {0}, {60}, {15, 16}, {3, 30, 31, 59}};
+  for (const auto& escaped : cases) {
+    const EncodedRow row = encode(11, 61, escaped, rng);
+    EXPECT_EQ(count_row_entries(row.words.data(), row.words.data() + row.words.size()),
+              row.entries.size());
+  }
+  // j = 2^17 from particle 0: the escape's words are 0, 2, 0, and j = 2^16 + 5 from 0 and
+  // j = 2^16 from 0 with a plain entry between them.
+  const std::vector<std::uint16_t> zeros = {0, 2, 0, 9, 0, 1, 5, 0, 1, 0};
+  EXPECT_EQ(count_row_entries(zeros.data(), zeros.data() + zeros.size()), 4U);
+  EXPECT_EQ(count_row_entries(zeros.data(), zeros.data()), 0U);
+}
+
 } // namespace
 } // namespace magsph

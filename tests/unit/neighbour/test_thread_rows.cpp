@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <random>
 #include <vector>
 
 #include "magsph/core/error.hpp"
@@ -77,12 +78,58 @@ TEST(ThreadRows, TheBalancedSplitGivesEachThreadAnEqualShareOfTheListsWork) {
       const double share = static_cast<double>(work[last] - work[first]);
       EXPECT_NEAR(share, static_cast<double>(work[n]) / team, static_cast<double>(longest))
           << "team " << team << " thread " << t;
+      // Without escapes, exactly the first row at or past an equal share of the entries and
+      // row costs: the cut of the words, as before escapes were weighed apart.
+      const std::uint64_t target = work[n] * static_cast<std::uint64_t>(t) / team;
+      const auto at = std::lower_bound(work.begin(), work.end(), target);
+      EXPECT_EQ(first, static_cast<std::size_t>(at - work.begin()))
+          << "team " << team << " thread " << t;
     }
   }
   // The even split of the same rows is off by far more than a row.
   const std::size_t half = thread_rows(n, 1, 2).first;
   EXPECT_GT(std::abs(static_cast<double>(work[half]) - 0.5 * static_cast<double>(work[n])),
             4.0 * static_cast<double>(longest));
+}
+
+TEST(ThreadRows, TheBalancedSplitCountsAPairAcrossAPeriodicFaceAsOneAndAHalfEntries) {
+  // 70 000 points ordered along z in a periodic box: the pairs across the z faces are more
+  // than 65 535 slots apart, escapes of three words, all in the first rows. The split weighs
+  // an escape as 1.5 entries (measured, docs/PERFORMANCE.md); counted as its three words or
+  // as one entry the first thread's share would be off by more than a row.
+  const Box box({40.0, 40.0, 40.0}, {true, true, true});
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(0.0, 40.0);
+  std::vector<Vec3> x(70'000);
+  for (Vec3& p : x)
+    p = {u(rng), u(rng), u(rng)};
+  std::sort(x.begin(), x.end(), [](const Vec3& a, const Vec3& b) { return a.z < b.z; });
+  VerletList list(box, 1.0, 0.1);
+  list.build(x, 2);
+  const std::size_t n = list.size();
+  // The work before row i in half entries, and the same with an escape as 1 and as 3 entries.
+  std::vector<std::uint64_t> work(n + 1, 0), as_one(n + 1, 0), as_three(n + 1, 0);
+  std::uint64_t longest = 0, escapes = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::vector<std::uint32_t> row = list.row(i);
+    std::uint64_t far = 0;
+    for (const std::uint32_t j : row)
+      far += encoded_words(i, j) == 3;
+    const std::uint64_t base = 2 * (VerletList::kRowCost + row.size());
+    work[i + 1] = work[i] + base + far;
+    as_one[i + 1] = as_one[i] + base;
+    as_three[i + 1] = as_three[i] + base + 4 * far;
+    longest = std::max(longest, base + 4 * far);
+    escapes += far;
+  }
+  ASSERT_GT(escapes, list.pair_count() / 200) << "the z faces' pairs are escapes";
+  const std::size_t middle = list.balanced_split(2)[1];
+  const auto off = [&](const std::vector<std::uint64_t>& w) {
+    return std::abs(static_cast<double>(w[middle]) - 0.5 * static_cast<double>(w[n]));
+  };
+  EXPECT_LE(off(work), static_cast<double>(longest));
+  EXPECT_GT(off(as_one), 2.0 * static_cast<double>(longest));
+  EXPECT_GT(off(as_three), 2.0 * static_cast<double>(longest));
 }
 
 } // namespace
