@@ -104,11 +104,17 @@ def field_period(run_dir):
     return 2 * math.pi / omega
 
 
+# A field period that a series' samples miss by less than this fraction of it counts as whole:
+# an end time written to a few digits (48858 for thirty periods of 1628.6003) falls a hair short.
+PERIOD_SLACK = 1e-4
+
+
 def whole_periods(t_first, t_last, period, n):
     """(start, end, n) of the last n whole field periods [k P, (k + n) P] inside the series
-    (fewer, with a message, when the series is shorter; None when not one fits)."""
-    end = math.floor(t_last / period + 1e-9) * period
-    have = math.floor((end - t_first) / period + 1e-9)
+    (fewer, with a message, when the series is shorter; None when not one fits); a period the
+    samples miss by less than PERIOD_SLACK of it counts."""
+    end = math.floor(t_last / period + PERIOD_SLACK) * period
+    have = math.floor((end - t_first) / period + PERIOD_SLACK)
     if have < 1:
         print(f"note: fewer than one whole field period in t = [{t_first:g}, {t_last:g}]; "
               "showing everything")

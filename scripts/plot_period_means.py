@@ -4,7 +4,7 @@ where the run wrote stress_planes.csv, the means of its two parts over the same 
 structure stress, pressure_part, and the viscous part; samples with no plane clear of the beads
 are left out). One panel a quantity, one line a run, against the period number. The periods
 are counted from t = 0 in units of 2pi/omega_H (from each run's config.resolved.toml); a last
-period not yet whole (short by more than 1e-4 of a period) is left out. With --print the means
+period not yet whole (short by more than 1e-4 of a period, PERIOD_SLACK) is left out. With --print the means
 are also printed, a line a run and quantity.
 
 With --fit-z Z0 Z1 [Z0 Z1 ...], the period means of profile.csv's v_x in the bins whose centres
@@ -24,17 +24,17 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-from magsph_csv import (columns, config_value, fail, field_period, read_config,  # noqa: E402
-                        read_table, save, z_columns)
+from magsph_csv import (PERIOD_SLACK, columns, config_value, fail, field_period,  # noqa: E402
+                        read_config, read_table, save, z_columns)
 
 
 def period_means(t, values, period):
     """Means of the finite values over each whole period [k P, (k + 1) P) that the samples
     cover, in order from k = 0; a period with no finite value gives NaN. A last period that the
-    samples miss by less than 1e-4 of it counts as whole (an end time written to a few digits)."""
+    samples miss by less than PERIOD_SLACK of it counts as whole (magsph_csv.py)."""
     if not t:
         return []
-    whole = int(math.floor(t[-1] / period + 1e-4))
+    whole = int(math.floor(t[-1] / period + PERIOD_SLACK))
     sums, counts = [0.0] * whole, [0] * whole
     for ti, v in zip(t, values):
         k = int(math.floor(ti / period + 1e-9))

@@ -166,30 +166,36 @@ def checks(tmp):
     # over the first half of every half turn. Over the last period the means are 0.05 and 0.1
     # (the oscillation averages out over the samples of whole half turns) and the sum 0.95 at
     # every plane; over every sample the transient would show.
-    prof = os.path.join(tmp, "sp")
-    write_run(prof)
+    # The same with the samples' times shrunk by 2e-5, so that the series ends a hair short of
+    # its fourth period (an end time written to a few digits): that period still counts as
+    # whole (PERIOD_SLACK in magsph_csv.py), and the means are the same.
     period = 2 * math.pi / OMEGA
     zs = [1.0, 3.0, 5.0, 7.0, 9.0]
-    with open(os.path.join(prof, "stress_profile.csv"), "w") as f:
-        f.write("step,time[T]," + ",".join(f"pressure@z={z}" for z in zs) + ","
-                + ",".join(f"viscous@z={z}" for z in zs) + "\n")
-        for k in range(4 * 400 + 1):
-            t = 4 * period * k / 1600
-            base = [0.5] * 5 if t < 3 * period else [0.05, 0.1, 0.1, 0.1, 0.05]
-            sp = [b + 0.03 * math.cos(2 * OMEGA * t) for b in base]
-            if (OMEGA * t) % math.pi < math.pi / 2:
-                sp[2] = math.nan
-            f.write(f"{k},{t!r}," + ",".join(repr(x) for x in sp) + ","
-                    + ",".join(repr(0.95 - x) for x in sp) + "\n")
-    out = run("plot_stress_profile.py", prof, "--print", "--output", os.path.join(tmp, "sp.png"))
-    rows = [[float(w) for w in line.split()] for line in out.splitlines()
-            if line[:1].isdigit()]
     want = [0.05, 0.1, 0.1, 0.1, 0.05]
-    check(len(rows) == 5 and all(abs(r[1] - w) < 2e-3 and abs(r[3] - 0.95) < 1e-9
-                                 for r, w in zip(rows, want))
-          and rows[2][4] < rows[1][4] and os.path.exists(os.path.join(tmp, "sp.pdf")),
-          f"stress profile over the last period: 0.05 at the outer planes, 0.1 inside, sum 0.95: "
-          f"{out.strip()}")
+    for name, scale in (("sp", 1.0), ("sq", 1.0 - 2e-5)):
+        prof = os.path.join(tmp, name)
+        write_run(prof)
+        with open(os.path.join(prof, "stress_profile.csv"), "w") as f:
+            f.write("step,time[T]," + ",".join(f"pressure@z={z}" for z in zs) + ","
+                    + ",".join(f"viscous@z={z}" for z in zs) + "\n")
+            for k in range(4 * 400 + 1):
+                t = 4 * period * k / 1600
+                base = [0.5] * 5 if t < 3 * period else [0.05, 0.1, 0.1, 0.1, 0.05]
+                sp = [b + 0.03 * math.cos(2 * OMEGA * t) for b in base]
+                if (OMEGA * t) % math.pi < math.pi / 2:
+                    sp[2] = math.nan
+                f.write(f"{k},{t * scale!r}," + ",".join(repr(x) for x in sp) + ","
+                        + ",".join(repr(0.95 - x) for x in sp) + "\n")
+        out = run("plot_stress_profile.py", prof, "--print", "--output",
+                  os.path.join(tmp, name + ".png"))
+        rows = [[float(w) for w in line.split()] for line in out.splitlines()
+                if line[:1].isdigit()]
+        check(len(rows) == 5 and all(abs(r[1] - w) < 2e-3 and abs(r[3] - 0.95) < 1e-9
+                                     for r, w in zip(rows, want))
+              and rows[2][4] < rows[1][4] and os.path.exists(os.path.join(tmp, name + ".pdf")),
+              f"stress profile over the last period (times x {scale}): 0.05 at the outer "
+              f"planes, 0.1 inside, sum 0.95: {out.strip()}")
+    prof = os.path.join(tmp, "sp")
     out = run("plot_stress_profile.py", prof, "--all", "--print", "--output",
               os.path.join(tmp, "sp2.png"))
     rows = [[float(w) for w in line.split()] for line in out.splitlines()
