@@ -81,8 +81,9 @@ public:
   static constexpr std::size_t kRowCost = 6;
   /// Whether the last build was given the kinds (otherwise every row is all "fluid").
   bool split_by_kind() const noexcept { return split_by_kind_; }
-  /// Whether the last build was given a boundary particle: without one no row lists a
-  /// boundary neighbour and there is no boundary density to sum.
+  /// Whether the last build was given a boundary particle (false without the kinds): when it
+  /// was given the kinds and none, no row lists a boundary neighbour and there is no boundary
+  /// density to sum.
   bool has_boundary() const noexcept { return has_boundary_; }
   std::size_t size() const noexcept { return offset_.empty() ? 0 : offset_.size() - 1; }
   std::size_t pair_count() const noexcept { return pairs_; }

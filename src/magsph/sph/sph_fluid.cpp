@@ -306,7 +306,7 @@ void SphFluid::compute_boundary_density(const VerletList& list, ParticleStore& s
   const Kind* kind = s.kind.data();
   double* d = s.d.data();
   const double w0 = kernel_.self_value();
-  if (!list.has_boundary()) { // a fluid alone: only the pressures of its integrated densities
+  if (list.split_by_kind() && !list.has_boundary()) { // a fluid alone: only the pressures
 #pragma omp parallel num_threads(scratch.threads())
     pressures(s);
     return;
