@@ -42,7 +42,6 @@ PlaneStress plane_stress(const Simulation& sim, int planes) {
     bool clear = true;
     for (std::size_t i = 0; i < n && clear; ++i)
       clear = s.kind[i] != Kind::Boundary || std::abs(s.x[i].z - z) >= rc;
-    out.z.push_back(z);
     if (clear) {
       z0.push_back(z);
       used.push_back(static_cast<std::size_t>(k));

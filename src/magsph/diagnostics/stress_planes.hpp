@@ -23,9 +23,9 @@ struct PlaneStress {
   /// eta0 gamma_dot (so that their sum compares with eta/eta0); NaN when no plane is clear.
   double pressure = 0.0;
   double viscous = 0.0;
-  /// Every requested plane, in increasing z: its height and its own two parts in the same
-  /// units (NaN at a plane not used).
-  std::vector<double> z, pressure_at, viscous_at;
+  /// Every requested plane's own two parts in the same units, in increasing z (the planes at
+  /// plane_height(); NaN at a plane not used).
+  std::vector<double> pressure_at, viscous_at;
 };
 
 /// Height of plane \p k of \p planes evenly spaced from z = r_cut to Lz - r_cut (one plane: at

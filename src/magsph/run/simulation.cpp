@@ -162,21 +162,15 @@ void Simulation::step() {
   // Final kick: v(n+1) = v(n+1/2) + dt/2 a(n+1), and by continuity the density's leapfrog step
   // d(n + 3/2) = d(n + 1/2) + dt dd/dt(n+1) in the same loop (advance_density); bodies from the
   // gathered force and torque.
-  if (continuity()) {
-    double* d = store_.d.data();
-    const double* rate = rate_.data();
+  double* d = continuity() ? store_.d.data() : nullptr;
+  const double* rate = rate_.data();
 #pragma omp parallel for schedule(static) num_threads(scratch_.threads())
-    for (std::size_t i = 0; i < n; ++i)
-      if (kind[i] == Kind::Fluid) {
+  for (std::size_t i = 0; i < n; ++i)
+    if (kind[i] == Kind::Fluid) {
+      if (d)
         d[i] += dt_ * rate[i];
-        v[i] += h * a[i];
-      }
-  } else {
-#pragma omp parallel for schedule(static) num_threads(scratch_.threads())
-    for (std::size_t i = 0; i < n; ++i)
-      if (kind[i] == Kind::Fluid)
-        v[i] += h * a[i];
-  }
+      v[i] += h * a[i];
+    }
   bodies_.kick(h);
   lubricate(h);
   bodies_.place(store_, surfaces_, box_);

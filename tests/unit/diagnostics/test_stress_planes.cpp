@@ -78,15 +78,19 @@ TEST(PlaneStress, AShearedLatticeCarriesTheLatticeMomentAndNoPressureStress) {
   EXPECT_NEAR(s.viscous, expected, 1e-9);
   EXPECT_NEAR(s.pressure, 0.0, 1e-9);
   // Plane by plane too: the undisturbed shear is the same across every plane.
-  ASSERT_EQ(s.z.size(), 8u);
   ASSERT_EQ(s.viscous_at.size(), 8u);
+  ASSERT_EQ(s.pressure_at.size(), 8u);
   for (int k = 0; k < 8; ++k) {
-    EXPECT_EQ(s.z[k], plane_height(sim, k, 8));
     EXPECT_NEAR(s.viscous_at[k], expected, 1e-9) << "plane " << k;
     EXPECT_NEAR(s.pressure_at[k], 0.0, 1e-9) << "plane " << k;
   }
-  EXPECT_NEAR(s.z[0], sim.derived().r_cut, 1e-12);
-  EXPECT_NEAR(s.z[7], 6.0 - sim.derived().r_cut, 1e-12);
+  // The planes at plane_height(), evenly from r_cut to Lz - r_cut.
+  EXPECT_NEAR(plane_height(sim, 0, 8), sim.derived().r_cut, 1e-12);
+  EXPECT_NEAR(plane_height(sim, 7, 8), 6.0 - sim.derived().r_cut, 1e-12);
+  for (int k = 1; k < 8; ++k)
+    EXPECT_NEAR(plane_height(sim, k, 8) - plane_height(sim, k - 1, 8),
+                (6.0 - 2.0 * sim.derived().r_cut) / 7.0, 1e-12)
+        << "plane " << k;
 }
 
 /// Wall viscosity and the two parts of the plane stress, averaged over 100 samples 10 steps
@@ -108,8 +112,8 @@ CouetteParts steady_couette_parts(double shifting) {
     sim.advance(10);
     const PlaneStress s = plane_stress(sim, 8);
     m.wall += wall_shear(sim).eta_over_eta0, m.pressure += s.pressure, m.viscous += s.viscous;
-    m.total_at.resize(s.z.size());
-    for (std::size_t plane = 0; plane < s.z.size(); ++plane)
+    m.total_at.resize(s.pressure_at.size());
+    for (std::size_t plane = 0; plane < s.pressure_at.size(); ++plane)
       m.total_at[plane] += (s.pressure_at[plane] + s.viscous_at[plane]) / samples;
   }
   m.wall /= samples, m.pressure /= samples, m.viscous /= samples;
