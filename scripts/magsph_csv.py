@@ -125,6 +125,16 @@ def whole_periods(t_first, t_last, period, n):
     return end - n * period, end, n
 
 
+# A window's end widened by this fraction of a time scale (a field period): a sample written
+# at the end time itself, a float sum of steps, may lie a few ulp past it.
+WINDOW_SLACK = 1e-9
+
+
+def in_window(t, start, end, scale):
+    """Whether time t lies in [start, end], the end widened by WINDOW_SLACK of scale."""
+    return start <= t <= end + WINDOW_SLACK * scale
+
+
 def save(fig, output, default):
     """Saves a figure as PNG and PDF (the extension of output picks the first)."""
     path = output or default

@@ -15,7 +15,8 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-from magsph_csv import columns, fail, field_period, read_table, save, whole_periods  # noqa: E402
+from magsph_csv import (columns, fail, field_period, in_window, read_table, save,  # noqa: E402
+                        whole_periods)
 
 
 def window(t, eta, period, periods):
@@ -24,7 +25,7 @@ def window(t, eta, period, periods):
     span = whole_periods(t[0], t[-1], period, periods) if periods else None
     start = span[0] if span else 0.0
     end = span[1] if span else math.inf
-    pts = [((ti - start) / period, e) for ti, e in zip(t, eta) if start <= ti <= end + 1e-9 * period]
+    pts = [((ti - start) / period, e) for ti, e in zip(t, eta) if in_window(ti, start, end, period)]
     return [p[0] for p in pts], [p[1] for p in pts], start / period
 
 

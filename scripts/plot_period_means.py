@@ -24,8 +24,8 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-from magsph_csv import (PERIOD_SLACK, columns, config_value, fail, field_period,  # noqa: E402
-                        read_config, read_table, save, z_columns)
+from magsph_csv import (PERIOD_SLACK, WINDOW_SLACK, columns, config_value, fail,  # noqa: E402
+                        field_period, read_config, read_table, save, z_columns)
 
 
 def period_means(t, values, period):
@@ -37,7 +37,7 @@ def period_means(t, values, period):
     whole = int(math.floor(t[-1] / period + PERIOD_SLACK))
     sums, counts = [0.0] * whole, [0] * whole
     for ti, v in zip(t, values):
-        k = int(math.floor(ti / period + 1e-9))
+        k = int(math.floor(ti / period + WINDOW_SLACK))
         if k < whole and math.isfinite(v):
             sums[k] += v
             counts[k] += 1

@@ -24,7 +24,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from magsph_csv import columns, fail, field_omega, read_table, save, whole_periods  # noqa: E402
+from magsph_csv import (columns, fail, field_omega, in_window, read_table, save,  # noqa: E402
+                        whole_periods)
 
 
 def period_average(t, eta, period, transient):
@@ -134,7 +135,7 @@ def main():
     span = (-math.inf, math.inf)
     if args.periods:
         span = (whole_periods(t[0], t[-1], period, args.periods) or span)[:2]
-    shown = [k for k, ti in enumerate(t) if span[0] <= ti <= span[1] + 1e-9 * scale]
+    shown = [k for k, ti in enumerate(t) if in_window(ti, *span, scale)]
 
     fig, axes = plt.subplots(2 if chains else 1, 1, figsize=(7, 6 if chains else 3.5), sharex=True,
                              squeeze=False)
@@ -154,7 +155,7 @@ def main():
     if os.path.exists(planes_path):
         planes = read_table(planes_path)
         tp, pressure, viscous = columns(planes, planes_path, "time", "pressure_part", "viscous_part")
-        kept = [k for k, ti in enumerate(tp) if span[0] <= ti <= span[1] + 1e-9 * scale]
+        kept = [k for k, ti in enumerate(tp) if in_window(ti, *span, scale)]
         for part, name, colour in ((viscous, "viscous part", "C2"), (pressure, "pressure part", "C1")):
             # NaN (every plane near a bead) breaks the line rather than bridging the gap.
             ax.plot([tp[k] / scale for k in kept], [part[k] for k in kept], lw=0.6, color=colour,
@@ -185,7 +186,7 @@ def main():
         ids = sorted(set(int(c) for c in chains["chain"]))
         for cid in ids:
             rows = [k for k, c in enumerate(chains["chain"]) if int(c) == cid
-                    and span[0] <= chains["time"][k] <= span[1] + 1e-9 * scale]
+                    and in_window(chains["time"][k], *span, scale)]
             tc = [chains["time"][k] / scale for k in rows]
             ax2.plot(tc, [chains["theta"][k] for k in rows], lw=0.8, label=f"chain {cid}: θ")
             if cid == ids[0]:

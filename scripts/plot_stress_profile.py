@@ -18,7 +18,8 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-from magsph_csv import fail, field_omega, read_table, save, whole_periods, z_columns  # noqa: E402
+from magsph_csv import (WINDOW_SLACK, fail, field_omega, read_table, save,  # noqa: E402
+                        whole_periods, z_columns)
 
 
 def window_mean(t, values, start, end):
@@ -55,9 +56,10 @@ def main():
     start, end, what = t[0], math.inf, "every sample"
     omega = field_omega(args.run)
     if omega and not args.all:
-        span = whole_periods(t[0], t[-1], 2 * math.pi / omega, args.periods)
+        period = 2 * math.pi / omega
+        span = whole_periods(t[0], t[-1], period, args.periods)
         if span:
-            start, end = span[0], span[1] + 1e-9 * span[1]
+            start, end = span[0], span[1] + WINDOW_SLACK * period
             what = f"the last {span[2]} field period(s), t = [{span[0]:.6g}, {span[1]:.6g}]"
     z = [zk for zk, _ in pressure]
     s = [window_mean(t, table[name], start, end) for _, name in pressure]

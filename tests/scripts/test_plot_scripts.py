@@ -195,6 +195,15 @@ def checks(tmp):
               and rows[2][4] < rows[1][4] and os.path.exists(os.path.join(tmp, name + ".pdf")),
               f"stress profile over the last period (times x {scale}): 0.05 at the outer "
               f"planes, 0.1 inside, sum 0.95: {out.strip()}")
+    # The scripts' window: a sample written at its end time a few ulp late is in it
+    # (WINDOW_SLACK), one a millionth of a period late or before its start is not.
+    sys.path.insert(0, SCRIPTS)
+    from magsph_csv import in_window
+    start, end = period, 3 * period
+    check(in_window(end * (1 + 4e-16), start, end, period) and in_window(start, start, end, period)
+          and not in_window(end + 1e-6 * period, start, end, period)
+          and not in_window(start * (1 - 4e-16), start, end, period),
+          "in_window takes the end a few ulp late, not a millionth of a period late")
     prof = os.path.join(tmp, "sp")
     out = run("plot_stress_profile.py", prof, "--all", "--print", "--output",
               os.path.join(tmp, "sp2.png"))
