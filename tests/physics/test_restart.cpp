@@ -201,6 +201,31 @@ TEST_P(Restart, NoUsableCheckpointIsAClearError) {
   }
 }
 
+TEST_P(Restart, AnEndTimeBeforeTheCheckpointIsRefusedAndLeavesTheRunAsItWas) {
+  JobOptions first = job("run");
+  first.stop_at_step = 12;
+  ASSERT_TRUE(run_job(first).interrupted);
+  const std::string config = read_text(root_ / "run" / "config.resolved.toml");
+  const std::string record = read_text(root_ / "run" / "run.toml");
+  JobOptions second = job("run");
+  second.resume = true;
+  second.overrides.push_back("time.end_time=0.05"); // a few steps, before step 12
+  try {
+    run_job(second);
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    ASSERT_EQ(e.issues().size(), 1u);
+    EXPECT_EQ(e.issues()[0].source, "--set");
+    EXPECT_EQ(e.issues()[0].key, "time.end_time");
+    EXPECT_NE(e.issues()[0].message.find("(step 12)"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(read_text(root_ / "run" / "config.resolved.toml"), config);
+  EXPECT_EQ(read_text(root_ / "run" / "run.toml"), record);
+  JobOptions third = job("run"); // and the run still resumes to its own end
+  third.resume = true;
+  EXPECT_FALSE(run_job(third).interrupted);
+}
+
 INSTANTIATE_TEST_SUITE_P(Threads, Restart, ::testing::Values(1, 2),
                          [](const ::testing::TestParamInfo<int>& p) {
                            return std::to_string(p.param) + "thread" + (p.param > 1 ? "s" : "");

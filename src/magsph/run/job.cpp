@@ -128,6 +128,19 @@ JobResult run_job(const JobOptions& o) {
       lock = lock_run_directory(dir);
   }
   const DerivedQuantities q = derive(params);
+  // A resumed run goes on from its checkpoint: an end time before it would leave the directory
+  // saying the run ended earlier than its series do.
+  if (checkpoint && checkpoint->state.step > q.steps) {
+    const bool from_set = std::any_of(o.overrides.begin(), o.overrides.end(), [](const auto& s) {
+      return s.starts_with("time.end_time=");
+    });
+    throw ConfigError({{from_set ? "--set" : resolved_path, 0, 0, "time.end_time",
+                        fmt::format("{:.6g} [T] (step {}) lies before the checkpoint at t = {:.6g} "
+                                    "(step {}): a resumed run cannot be shortened; give an end "
+                                    "time after it, or leave time.end_time as it is",
+                                    params.time.end_time, q.steps, checkpoint->state.time,
+                                    checkpoint->state.step)}});
+  }
   const int threads = params.threads > 0 ? params.threads : omp_get_max_threads();
   const std::string config_text = to_toml(params);
   if (o.log)
