@@ -9,7 +9,8 @@ is 0.8822 at every fluid particle (solvent_moment.py), a checkerboard on a linea
 only velocity noise that velocity_noise.py sees, and stress parts averaged over the field
 phases that two runs both define are those phases' mean (stress_parts_by_phase.py), and a stress
 profile's planes averaged over the last field period give each plane's parts
-(plot_stress_profile.py). Run by
+(plot_stress_profile.py), and two bursts of a bead's force are found as two episodes
+(bead_force_bursts.py). Run by
 ctest (label unit); exits non-zero on the first failure."""
 import math
 import os
@@ -195,6 +196,26 @@ def checks(tmp):
               and rows[2][4] < rows[1][4] and os.path.exists(os.path.join(tmp, name + ".pdf")),
               f"stress profile over the last period (times x {scale}): 0.05 at the outer "
               f"planes, 0.1 inside, sum 0.95: {out.strip()}")
+    # bead_force_bursts.py: three beads with |F| = 0.05 + 0.01 sin t, and two alternating
+    # bursts: +-2 at t = 100 and 102 (one episode), 3 at t = 300 (another).
+    bursts = os.path.join(tmp, "bursts")
+    os.makedirs(bursts)
+    with open(os.path.join(bursts, "beads.csv"), "w") as f:
+        f.write("step,time[T],body,fx[M L T^-2],fy[M L T^-2],fz[M L T^-2]\n")
+        for k in range(500):
+            t = 2.0 * k
+            for b in range(3):
+                fx = 0.05 + 0.01 * math.sin(t)
+                if b == 1 and t in (100.0, 102.0):
+                    fx = 2.0 if t == 100.0 else -2.0
+                if b == 2 and t == 300.0:
+                    fx = 3.0
+                f.write(f"{k},{t!r},{b},{fx!r},0,0\n")
+    out = run("bead_force_bursts.py", bursts)
+    check("3 burst samples in 2 episodes" in out and "t = 100 .. 102 [T]: 2 burst samples, "
+          "largest |F| 2" in out and "t = 300 .. 300 [T]: 1 burst samples, largest |F| 3" in out
+          and "largest outside the episodes 0.06" in out,
+          f"bead_force_bursts: two episodes, at 100-102 and 300: {out.strip()}")
     # The scripts' window: a sample written at its end time a few ulp late is in it
     # (WINDOW_SLACK), one a millionth of a period late or before its start is not.
     sys.path.insert(0, SCRIPTS)
