@@ -307,6 +307,12 @@ TEST(CloseRange, PushedPairSettlesWhereRepulsionBalancesThePush) {
   EXPECT_GT(min_gap, 0.9 * s_eq);
   // No blow-up: the beads never move faster than the free-draining speed F / (6 pi eta0 a).
   EXPECT_LT(max_speed, force / (6.0 * kPi * kEta0 * kRadius));
+  // No burst at contact: fluid particles caught in the gap narrower than dx between the beads
+  // are coupled to both beads more stiffly than the step resolves; without the no-slip bound
+  // (fluid.no_slip_bound = false) their velocity flips sign from step to step and grows, and
+  // the SPH force on the beads reaches 11-13 F (docs/VALIDATION.md, "Close-range
+  // interactions"). With it the fluid's force after contact stays a small part of F.
+  EXPECT_LT(max_sph_after_contact, 0.5 * force);
 }
 
 // ---------------------------------------------------------------------------------------

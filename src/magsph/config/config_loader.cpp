@@ -207,6 +207,7 @@ SimulationParams read_params(ConfigReader& reader) {
   f.no_slip_max_ratio =
       fluid.get("no_slip_max_ratio", f.no_slip_max_ratio, in_range(0.0, 100.0, kOpen));
   f.no_slip_rigid = fluid.get("no_slip_rigid", f.no_slip_rigid);
+  f.no_slip_bound = fluid.get("no_slip_bound", f.no_slip_bound);
   f.body_background_pressure = fluid.get("body_background_pressure", f.body_background_pressure);
   f.shifting = fluid.get("shifting", f.shifting, in_range(0.0, 1.0));
   f.density = fluid.one_of("density", f.density,
@@ -386,6 +387,8 @@ std::string to_toml(const SimulationParams& p) {
         "cap of d_j/d_i in the Morris no-slip velocity, in (0, 100]");
   w.key("no_slip_rigid", std::string(p.fluid.no_slip_rigid ? "true" : "false"),
         "no-slip extrapolates the deviation from the rigid motion");
+  w.key("no_slip_bound", std::string(p.fluid.no_slip_bound ? "true" : "false"),
+        "bound the coupling to the bodies of fluid caught in gaps narrower than dx");
   w.key("body_background_pressure",
         std::string(p.fluid.body_background_pressure ? "true" : "false"),
         "boundary particles of different bodies push with the fluid's rest pressure");

@@ -59,13 +59,16 @@ struct BodyGeometry {
   }
 };
 
-/// Morris (1997) artificial velocity of boundary particle j seen by fluid particle i:
+/// Morris (1997) artificial velocity of boundary particle j seen by fluid particle i (and
+/// no_slip_ratio the capped ratio d_j/d_i in it):
 /// v_j* = u_s - (d_j/d_i)(v_i - u_s), with d_j/d_i capped at \p max_ratio (a cap of r gives
 /// v_i - v_j* <= (1 + r)(v_i - u_s); the default r = 1 is discussed in docs/MODEL.md).
+inline double no_slip_ratio(double d_i, double d_j, double max_ratio) noexcept {
+  return d_i * max_ratio > d_j ? d_j / d_i : max_ratio;
+}
 inline Vec3 no_slip_velocity(const Vec3& v_i, const Vec3& u_s, double d_i, double d_j,
                              double max_ratio) noexcept {
-  const double ratio = d_i * max_ratio > d_j ? d_j / d_i : max_ratio;
-  return u_s - ratio * (v_i - u_s);
+  return u_s - no_slip_ratio(d_i, d_j, max_ratio) * (v_i - u_s);
 }
 
 } // namespace magsph

@@ -50,6 +50,10 @@ struct FluidParams {
   /// the body's rigid motion V + Omega x r (so a rigidly co-rotating fluid feels no stress);
   /// false, the literal rule, its velocity relative to the nearest surface point.
   bool no_slip_rigid = true;
+  /// Bound each fluid particle's viscous coupling to the bodies where a step could not resolve
+  /// it, a particle caught in a gap narrower than dx (docs/MODEL.md, "The no-slip coupling's
+  /// bound").
+  bool no_slip_bound = true;
   /// Boundary particles of different bodies (bead-bead, bead-wall) push each other with the
   /// fluid's rest pressure p(rho_rest), the push of the fluid they keep out of the gap;
   /// without it a uniform pressure presses touching beads together (docs/MODEL.md, "Background

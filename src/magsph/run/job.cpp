@@ -221,12 +221,17 @@ JobResult run_job(const JobOptions& o) {
   record.status = result.interrupted ? "interrupted" : "completed";
   record.summary = &result.summary;
   write_text(dir / "run.toml", record.text());
-  if (o.log)
+  if (o.log) {
+    // Fluid caught in a gap narrower than dx between bodies (no_slip_bound.hpp): how often.
+    const std::int64_t bounded = sim.no_slip_bounded();
+    const std::string caught =
+        bounded > 0 ? fmt::format(", no-slip coupling bounded at {} particle-steps", bounded) : "";
     *o.log << fmt::format("{} at step {} after {} steps in {} ({:.3g} particle-steps/s, "
-                          "neighbour list rebuilt {} times); output in {}\n",
+                          "neighbour list rebuilt {} times{}); output in {}\n",
                           record.status, result.step, result.summary.steps,
                           format_duration(result.summary.wall_seconds),
-                          result.summary.particle_steps_per_second, builds, dir.string());
+                          result.summary.particle_steps_per_second, builds, caught, dir.string());
+  }
   return result;
 }
 

@@ -38,6 +38,11 @@ Simulation::Simulation(const SimulationParams& params, InitialState state)
   scratch_.resize(resolve_threads(params_.threads), store_.size());
   if (continuity())
     rate_.resize(store_.size());
+  // The bound sums the pairs with bead particles (no_slip_bound.hpp): none without beads.
+  if (params_.fluid.no_slip_bound &&
+      std::any_of(surfaces_.begin(), surfaces_.end(),
+                  [](const BodyGeometry& b) { return b.shape == BodyGeometry::Shape::Sphere; }))
+    no_slip_.resize(scratch_.threads(), store_.size());
   if (params_.fluid.shifting > 0.0) {
     shift_.resize(store_.size());
     shift_scratch_.resize(scratch_.threads(), store_.size());
@@ -61,8 +66,12 @@ void Simulation::compute_forces(double t) {
   // With shifting, grad C comes out of the same pass, from the positions and densities that
   // shift_fluid() moves the fluid by at the end of the step (nothing moves them in between).
   const SphFluid::ConcentrationOutput gradient{shift_, &shift_scratch_};
+  if (!no_slip_.factors().empty())
+    no_slip_bounded_ +=
+        static_cast<std::int64_t>(fluid_.no_slip_bound(list_, surfaces_, store_, dt_, no_slip_));
   fluid_.compute_forces(list_, surfaces_, store_, scratch_,
-                        params_.fluid.shifting > 0.0 ? &gradient : nullptr, rate_);
+                        params_.fluid.shifting > 0.0 ? &gradient : nullptr, rate_,
+                        no_slip_.factors());
   const Vec3 g = params_.flow.body_force;
   if (norm2(g) > 0.0) {
     const std::size_t n = store_.size();
@@ -315,7 +324,7 @@ void Simulation::restore(const DynamicState& s) {
 
 std::size_t Simulation::bytes() const noexcept {
   return store_.bytes() + list_.bytes() + scratch_.bytes() + rate_.capacity() * sizeof(double) +
-         shift_.capacity() * sizeof(Vec3) + shift_scratch_.bytes();
+         shift_.capacity() * sizeof(Vec3) + shift_scratch_.bytes() + no_slip_.bytes();
 }
 
 } // namespace magsph

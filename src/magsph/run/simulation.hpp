@@ -75,6 +75,9 @@ public:
   /// Rigid bodies: the walls, then the beads and rigid groups.
   const RigidBodies& bodies() const noexcept { return bodies_; }
   const VerletList& neighbours() const noexcept { return list_; }
+  /// Fluid particle-steps whose coupling to the bodies the no-slip bound has bounded, since this
+  /// object was made (no_slip_bound.hpp).
+  std::int64_t no_slip_bounded() const noexcept { return no_slip_bounded_; }
   /// The SPH fluid's pair passes (kernel, equation of state, eq. (1)'s coefficients).
   const SphFluid& fluid() const noexcept { return fluid_; }
   /// Close-range bead interactions and the magnetic field.
@@ -130,10 +133,12 @@ private:
   SphFluid fluid_;
   VerletList list_;
   ThreadScratch scratch_;
-  std::vector<double> rate_;        ///< dd/dt of the force pass (sized only with continuity)
-  bool density_integrated_ = false; ///< the fluid's d has been advanced by continuity
-  std::vector<Vec3> shift_;         ///< grad C of the force pass (sized only with shifting on)
-  ThreadScratch shift_scratch_;     ///< its helper-thread arrays (sized only with shifting on)
+  std::vector<double> rate_;         ///< dd/dt of the force pass (sized only with continuity)
+  bool density_integrated_ = false;  ///< the fluid's d has been advanced by continuity
+  std::vector<Vec3> shift_;          ///< grad C of the force pass (sized only with shifting on)
+  ThreadScratch shift_scratch_;      ///< its helper-thread arrays (sized only with shifting on)
+  NoSlipScratch no_slip_;            ///< the no-slip bound's arrays (sized only with bodies)
+  std::int64_t no_slip_bounded_ = 0; ///< fluid particle-steps bounded so far (this process)
   double dt_ = 0.0;
   double time_ = 0.0;
   std::int64_t step_ = 0;

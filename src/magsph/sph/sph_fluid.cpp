@@ -346,6 +346,17 @@ void SphFluid::compute_boundary_density(const VerletList& list, ParticleStore& s
   }
 }
 
+SphFluid::MorrisDepths SphFluid::morris_depths(const BodyGeometry& b, const ParticleStore& s,
+                                               std::size_t fluid,
+                                               std::size_t boundary) const noexcept {
+  const Vec3 sep_f = box_.separation(s.x[fluid], b.origin);
+  const double d_b = b.shape == BodyGeometry::Shape::Plane
+                         ? s.depth[boundary]
+                         : b.depth_behind_tangent(sep_f, box_.separation(s.x[boundary], b.origin),
+                                                  s.depth[boundary]);
+  return {sep_f, b.outside_distance(sep_f), d_b};
+}
+
 PairForce SphFluid::fluid_pair_force(const ParticleStore& s, std::size_t i,
                                      std::size_t j) const noexcept {
   const Vec3 rij = box_.separation(s.x[i], s.x[j]);
@@ -365,15 +376,14 @@ PairForce SphFluid::fluid_pair_force(const ParticleStore& s, std::size_t i,
 
 void SphFluid::compute_forces(const VerletList& list, std::span<const BodyGeometry> surfaces,
                               ParticleStore& s, ThreadScratch& scratch,
-                              const ConcentrationOutput* gradient,
-                              std::span<double> density_rate) const {
+                              const ConcentrationOutput* gradient, std::span<double> density_rate,
+                              std::span<const double> no_slip) const {
   const std::size_t n = s.size();
   const Vec3* x = s.x.data();
   const Vec3* v = s.v.data();
   const PairFactors* factors = s.factors.data();
   const Kind* kind = s.kind.data();
   const std::int32_t* surface = s.surface.data();
-  const double* depth = s.depth.data();
   Vec3* a = s.a.data();
   const double rc2 = kernel_.cutoff() * kernel_.cutoff();
   const double visc = (kDimensions + 2.0) * params_.eta0;
@@ -410,6 +420,9 @@ void SphFluid::compute_forces(const VerletList& list, std::span<const BodyGeomet
                        "rate exclude each other");
     rate = density_rate.data();
   }
+  if (!no_slip.empty() && no_slip.size() != n)
+    throw SetupError("SphFluid::compute_forces: the no-slip factors have the wrong size");
+  const double* bounded = no_slip.empty() ? nullptr : no_slip.data();
   const double isotropy = params_.isotropy_weight;
   const FluidPairConstants c{box_, kernel_, visc, inv_m, 1e-30 * rc2, isotropy};
 
@@ -417,12 +430,7 @@ void SphFluid::compute_forces(const VerletList& list, std::span<const BodyGeomet
   // d_j is measured behind the tangent plane at the surface point nearest the fluid particle.
   auto morris = [&](std::size_t fluid, std::size_t boundary) {
     const BodyGeometry& b = surfaces[surface[boundary]];
-    const Vec3 sep_f = box_.separation(x[fluid], b.origin);
-    const double d_b = b.shape == BodyGeometry::Shape::Plane
-                           ? depth[boundary]
-                           : b.depth_behind_tangent(sep_f, box_.separation(x[boundary], b.origin),
-                                                    depth[boundary]);
-    const double d_f = b.outside_distance(sep_f);
+    const auto [sep_f, d_f, d_b] = morris_depths(b, s, fluid, boundary);
     if (rigid) { // v_j* = v_j - (d_j/d_i)(v_i - u_rigid(x_i)), v_j the particle's rigid velocity
       const Vec3 u_rigid = b.rigid_velocity(sep_f);
       return v[boundary] + no_slip_velocity(v[fluid], u_rigid, d_f, d_b, max_ratio) - u_rigid;
@@ -510,10 +518,11 @@ void SphFluid::compute_forces(const VerletList& list, std::span<const BodyGeomet
           const double weight =
               isotropy != 0.0 ? 1.0 + isotropy * cubic_harmonic(rij.x, rij.y, rij.z, inv_r * inv_r)
                               : 1.0;
+          double visc_term = visc * weight * (inv_di2 + inv_dj2) * dot(rij, vij) * inv_r * inv_r;
+          if (bounded)
+            visc_term *= bounded[fluid_i ? i : j]; // 1 but where no_slip_bound bounds it
           const double scale =
-              (-(factors[i].p_over_d2 + factors[j].p_over_d2) +
-               visc * weight * (inv_di2 + inv_dj2) * dot(rij, vij) * inv_r * inv_r) *
-              wp * inv_r * inv_m;
+              (-(factors[i].p_over_d2 + factors[j].p_over_d2) + visc_term) * wp * inv_r * inv_m;
           const Vec3 f = rij * scale;
           fi += f;
           out[j] -= f;

@@ -17,6 +17,7 @@
 #include "magsph/neighbour/thread_scratch.hpp"
 #include "magsph/neighbour/verlet_list.hpp"
 #include "magsph/sph/equation_of_state.hpp"
+#include "magsph/sph/no_slip_bound.hpp"
 #include "magsph/sph/quintic_kernel.hpp"
 
 namespace magsph {
@@ -78,10 +79,13 @@ public:
   /// fluid and boundary neighbours with each particle's own velocity (a boundary particle's
   /// rigid one): the time derivative of the summed density. Boundary entries are left zero. Not
   /// with \p gradient (particle shifting and continuity exclude each other).
+  /// With a non-empty \p no_slip (size n, no_slip_bound's factors), the viscous term of each
+  /// pair of a fluid particle with a boundary particle is scaled by the fluid particle's factor.
   void compute_forces(const VerletList& list, std::span<const BodyGeometry> surfaces,
                       ParticleStore& s, ThreadScratch& scratch,
                       const ConcentrationOutput* gradient = nullptr,
-                      std::span<double> density_rate = {}) const;
+                      std::span<double> density_rate = {},
+                      std::span<const double> no_slip = {}) const;
 
   /// The force on fluid particle i from fluid particle j, split into eq. (1)'s pressure and
   /// viscous terms, from the pressures and densities of the last density pass: the scalar
@@ -97,9 +101,29 @@ public:
   const EquationOfState& eos() const noexcept { return eos_; }
   const SphFluidParams& params() const noexcept { return params_; }
 
+  /// The factor on the viscous term of each fluid particle's pairs with boundary particles
+  /// that keeps its coupling to the bodies within what a step of \p dt resolves
+  /// (no_slip_bound.hpp), from the densities and pressures of the last density pass; written
+  /// to scratch.factors() (1 for boundary particles and for every fluid particle that needs no
+  /// bound). Returns the number of fluid particles bounded. Visits only the pairs with a
+  /// boundary particle.
+  std::size_t no_slip_bound(const VerletList& list, std::span<const BodyGeometry> surfaces,
+                            const ParticleStore& s, double dt, NoSlipScratch& scratch) const;
+
 private:
   /// 1/d^2 and P/d^2 of every particle from its d (inside a parallel region).
   void pressures(ParticleStore& s) const;
+
+  /// What the Morris velocity of boundary particle \p boundary seen by fluid particle
+  /// \p fluid is made of: the fluid particle's separation from the body's origin, its distance
+  /// outside the surface d_i and the boundary particle's depth behind the tangent plane at the
+  /// surface point nearest it d_j (docs/MODEL.md, "Curved surfaces").
+  struct MorrisDepths {
+    Vec3 sep_fluid;
+    double d_fluid, d_boundary;
+  };
+  MorrisDepths morris_depths(const BodyGeometry& body, const ParticleStore& s, std::size_t fluid,
+                             std::size_t boundary) const noexcept;
 
   Box box_;
   QuinticKernel kernel_;

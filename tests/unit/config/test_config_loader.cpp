@@ -147,7 +147,7 @@ TEST(ConfigLoader, UnknownTableIsReported) {
             "cfg.toml:1:8: fluid.extra: unknown table [fluid.extra]; allowed in [fluid]: dx, "
             "h_over_dx, rho0, eta0, sound_speed, gamma, rho_ref_factor, max_mach, "
             "lattice_viscosity_correction, isotropic_viscosity, no_slip_max_ratio, no_slip_rigid, "
-            "body_background_pressure, shifting, density");
+            "no_slip_bound, body_background_pressure, shifting, density");
 }
 
 TEST(ConfigLoader, WrongTypesReportExpectedAndGot) {
