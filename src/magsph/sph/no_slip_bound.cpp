@@ -37,11 +37,15 @@ void NoSlipScratch::resize(int threads, std::size_t n) {
   parts_.assign(team, std::vector<Symmetric3>(n));
   touched_.assign(team, {});
   bounded_.clear();
+  rows_.clear();
+  list_ = nullptr;
+  builds_ = -1;
   factors_.assign(n, 1.0);
 }
 
 std::size_t NoSlipScratch::bytes() const noexcept {
-  std::size_t b = factors_.capacity() * sizeof(double) + bounded_.capacity() * sizeof(std::size_t);
+  std::size_t b = factors_.capacity() * sizeof(double) +
+                  (bounded_.capacity() + rows_.capacity()) * sizeof(std::size_t);
   for (const auto& p : parts_)
     b += p.capacity() * sizeof(Symmetric3);
   for (const auto& t : touched_)
@@ -68,6 +72,33 @@ std::size_t SphFluid::no_slip_bound(const VerletList& list, std::span<const Body
     out[i] = 1.0;
   scratch.bounded().clear();
   const int team = scratch.threads();
+  if (!scratch.rows_of(&list, list.builds())) { // the rows with a fluid-bead pair, once a build
+    std::vector<std::vector<std::size_t>> found(static_cast<std::size_t>(team));
+#pragma omp parallel num_threads(team)
+    {
+      const int t = omp_get_thread_num();
+      std::vector<std::uint32_t> row(list.max_row());
+      const auto [first, last] = thread_rows(n, t, team);
+      for (std::size_t i = first; i < last; ++i) {
+        bool listed = false;
+        if (kind[i] == Kind::Fluid) {
+          if (list.may_list_boundary(i)) {
+            const std::size_t m = list.decode_row(i, row.data());
+            for (std::size_t k = list.fluid_count(i); k < m && !listed; ++k)
+              listed = kind[row[k]] == Kind::Boundary && on_bead(row[k]);
+          }
+        } else {
+          listed = on_bead(i) && list.fluid_count(i) > 0;
+        }
+        if (listed)
+          found[static_cast<std::size_t>(t)].push_back(i);
+      }
+    }
+    scratch.rows().clear();
+    for (const auto& f : found)
+      scratch.rows().insert(scratch.rows().end(), f.begin(), f.end());
+    scratch.set_rows_of(&list, list.builds());
+  }
 #pragma omp parallel num_threads(team)
   {
     const int t = omp_get_thread_num();
@@ -94,13 +125,12 @@ std::size_t SphFluid::no_slip_bound(const VerletList& list, std::span<const Body
       m[0] += c * rij.x * rij.x, m[1] += c * rij.y * rij.y, m[2] += c * rij.z * rij.z;
       m[3] += c * rij.x * rij.y, m[4] += c * rij.x * rij.z, m[5] += c * rij.y * rij.z;
     };
-    const auto [first, last] = thread_rows(n, t, team);
-    for (std::size_t i = first; i < last; ++i) {
-      const bool fluid_i = kind[i] == Kind::Fluid;
-      if (fluid_i ? !list.may_list_boundary(i) : !on_bead(i))
-        continue;
+    const std::vector<std::size_t>& rows = scratch.rows();
+    const auto [first, last] = thread_rows(rows.size(), t, team);
+    for (std::size_t r = first; r < last; ++r) {
+      const std::size_t i = rows[r];
       const std::size_t m = list.decode_row(i, row.data());
-      if (fluid_i) { // its bead neighbours, after its fluid ones
+      if (kind[i] == Kind::Fluid) { // its bead neighbours, after its fluid ones
         for (std::size_t k = list.fluid_count(i); k < m; ++k)
           if (kind[row[k]] == Kind::Boundary && on_bead(row[k]))
             add(i, row[k]);

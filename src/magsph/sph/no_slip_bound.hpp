@@ -20,6 +20,7 @@
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -50,6 +51,17 @@ public:
   }
   /// The particles whose factor the last pass set below 1.
   std::vector<std::size_t>& bounded() noexcept { return bounded_; }
+  /// The rows that list a pair of a fluid particle and a bead particle, in order, found once
+  /// for each build of a list (\p list and its build count \p builds): whether a row is
+  /// one changes only when the list does.
+  std::vector<std::size_t>& rows() noexcept { return rows_; }
+  bool rows_of(const void* list, std::int64_t builds) const noexcept {
+    return list == list_ && builds == builds_;
+  }
+  void set_rows_of(const void* list, std::int64_t builds) noexcept {
+    list_ = list;
+    builds_ = builds;
+  }
   /// The factor of every particle, after the pass.
   std::span<const double> factors() const noexcept { return factors_; }
   std::vector<double>& factors() noexcept { return factors_; }
@@ -59,6 +71,9 @@ private:
   std::vector<std::vector<Symmetric3>> parts_;
   std::vector<std::vector<std::size_t>> touched_;
   std::vector<std::size_t> bounded_;
+  std::vector<std::size_t> rows_;
+  const void* list_ = nullptr;
+  std::int64_t builds_ = -1;
   std::vector<double> factors_;
 };
 
