@@ -78,7 +78,7 @@ std::size_t SphFluid::no_slip_bound(const VerletList& list, std::span<const Body
     {
       const int t = omp_get_thread_num();
       std::vector<std::uint32_t> row(list.max_row());
-      const auto [first, last] = thread_rows(n, t, team);
+      const auto [first, last] = thread_rows(n, t, omp_get_num_threads());
       for (std::size_t i = first; i < last; ++i) {
         bool listed = false;
         if (kind[i] == Kind::Fluid) {
@@ -126,7 +126,7 @@ std::size_t SphFluid::no_slip_bound(const VerletList& list, std::span<const Body
       m[3] += c * rij.x * rij.y, m[4] += c * rij.x * rij.z, m[5] += c * rij.y * rij.z;
     };
     const std::vector<std::size_t>& rows = scratch.rows();
-    const auto [first, last] = thread_rows(rows.size(), t, team);
+    const auto [first, last] = thread_rows(rows.size(), t, omp_get_num_threads());
     for (std::size_t r = first; r < last; ++r) {
       const std::size_t i = rows[r];
       const std::size_t m = list.decode_row(i, row.data());
