@@ -137,7 +137,7 @@ private:
   bool density_integrated_ = false;  ///< the fluid's d has been advanced by continuity
   std::vector<Vec3> shift_;          ///< grad C of the force pass (sized only with shifting on)
   ThreadScratch shift_scratch_;      ///< its helper-thread arrays (sized only with shifting on)
-  NoSlipScratch no_slip_;            ///< the no-slip bound's arrays (sized only with bodies)
+  NoSlipScratch no_slip_;            ///< the no-slip bound's arrays (sized only with beads)
   std::int64_t no_slip_bounded_ = 0; ///< fluid particle-steps bounded so far (this process)
   double dt_ = 0.0;
   double time_ = 0.0;
