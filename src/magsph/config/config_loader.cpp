@@ -229,6 +229,8 @@ SimulationParams read_params(ConfigReader& reader) {
       flow.one_of("initial", p.flow.initial,
                   {{"rest", FlowParams::Initial::Rest}, {"shear", FlowParams::Initial::Shear}});
   p.flow.jitter = flow.get("jitter", p.flow.jitter, in_range(0.0, 0.3));
+  p.flow.jitter_seed = static_cast<std::uint64_t>(
+      flow.get("jitter_seed", static_cast<std::int64_t>(p.flow.jitter_seed), non_negative()));
   flow.reject_unknown_keys();
 
   Section time = root.section("time");
@@ -408,6 +410,7 @@ std::string to_toml(const SimulationParams& p) {
         "initial fluid velocity: \"rest\" or \"shear\" (u_x = gamma_dot (z - Lz/2))");
   w.key("jitter", p.flow.jitter,
         "fluid particles start up to jitter * dx off their sites, in [0, 0.3]");
+  w.key("jitter_seed", std::to_string(p.flow.jitter_seed), "seed of the jitter's generator, >= 0");
 
   w.table("time");
   w.key("dt", p.time.dt, "[T] time step; default: the stability bound");

@@ -83,8 +83,12 @@ struct FlowParams {
   Vec3 body_force{};               ///< [L T^-2] uniform acceleration on the fluid (Poiseuille)
   double reference_velocity = 0.0; ///< [L T^-1] extra velocity scale for the c_s default
   /// Fluid particles start displaced from their lattice sites by up to jitter * dx per
-  /// component (uniform, fixed seed): a disordered fluid, as a sheared suspension's becomes.
+  /// component (uniform, from jitter_seed): a disordered fluid, as a sheared suspension's
+  /// becomes.
   double jitter = 0.0;
+  /// Seed of the jitter's generator (std::mt19937_64): another seed, another initial state of
+  /// the same disorder (realisations of one case).
+  std::uint64_t jitter_seed = 1;
 };
 
 /// How a rigid body moves (DESIGN.md §1, "Solids").

@@ -1,5 +1,6 @@
 #include "magsph/setup/lattice_builder.hpp"
 
+#include <cstdint>
 #include <random>
 
 #include "magsph/setup/bead_builder.hpp"
@@ -26,8 +27,8 @@ void add_wall(InitialState& s, int index, double z0, double normal_z, double spe
 
 /// Moves each fluid particle off its site by a uniform random amount in [-jitter dx, jitter dx]
 /// per component, unless that would bring it within dx/4 of a surface (a wall or a bead).
-void jitter_fluid(double jitter, double dx, InitialState& s) {
-  std::mt19937_64 rng(1);
+void jitter_fluid(double jitter, std::uint64_t seed, double dx, InitialState& s) {
+  std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> shift(-jitter * dx, jitter * dx);
   ParticleStore& q = s.particles;
   for (std::size_t i = 0; i < q.size(); ++i) {
@@ -82,7 +83,7 @@ InitialState build_lattice(const SimulationParams& p, const DerivedQuantities& q
   }
   add_beads(p, s);
   if (p.flow.jitter > 0.0)
-    jitter_fluid(p.flow.jitter, dx, s);
+    jitter_fluid(p.flow.jitter, p.flow.jitter_seed, dx, s);
   return s;
 }
 

@@ -61,6 +61,8 @@ void expect_same(const SimulationParams& a, const SimulationParams& b) {
   EXPECT_EQ(a.output.checkpoint_every, b.output.checkpoint_every);
   EXPECT_EQ(a.output.checkpoint_minutes, b.output.checkpoint_minutes);
   EXPECT_EQ(a.threads, b.threads);
+  EXPECT_EQ(a.flow.jitter, b.flow.jitter);
+  EXPECT_EQ(a.flow.jitter_seed, b.flow.jitter_seed);
 }
 
 TEST(ConfigLoader, EmptyFileGivesDefaults) {
@@ -92,6 +94,8 @@ TEST(ConfigLoader, FullConfigRoundTripsThroughToToml) {
   p.flow.shear_rate = -0.75;
   p.flow.body_force = {1e-20, 0.0, -2.5e-3};
   p.flow.reference_velocity = 1.5;
+  p.flow.jitter = 0.05;
+  p.flow.jitter_seed = 9223372036854775807u; // the largest seed TOML holds survives exactly
   p.time.dt = 1e-4;
   p.time.end_time = 20.0;
   p.time.dt_safety = 0.8;
@@ -183,6 +187,7 @@ TEST(ConfigLoader, OutOfRangeValuesReportTheValueReceived) {
       {"[flow]\nbody_force = [0, inf, 0]", "flow.body_force: component y must be finite (got inf)"},
       {"[flow]\nreference_velocity = -1", "flow.reference_velocity: must be >= 0 (got -1)"},
       {"[flow]\njitter = 0.5", "flow.jitter: must be in [0, 0.3] (got 0.5)"},
+      {"[flow]\njitter_seed = -3", "flow.jitter_seed: must be >= 0 (got -3)"},
       {"[time]\ndt = 0.0", "time.dt: must be > 0 (got 0)"},
       {"[time]\nend_time = -2", "time.end_time: must be > 0 (got -2)"},
       {"[time]\ndt_safety = 1.5", "time.dt_safety: must be in (0, 1] (got 1.5)"},

@@ -1,6 +1,6 @@
 // flow.jitter: the fluid particles start off their lattice sites by at most jitter * dx per
 // component, and a move never ends within dx/4 of a wall or bead surface; walls and beads
-// are not moved.
+// are not moved; flow.jitter_seed chooses the state.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -65,6 +65,26 @@ TEST(LatticeJitter, ZeroJitterIsTheLattice) {
     EXPECT_NEAR(site.x, std::round(site.x), 1e-9);
     EXPECT_NEAR(site.z, std::round(site.z), 1e-9);
   }
+}
+
+TEST(LatticeJitter, TheSeedChoosesTheStateAndTheSameSeedRepeatsIt) {
+  SimulationParams p = walls_and_a_bead(0.1);
+  const InitialState one = build_lattice(p, derive(p));
+  const InitialState again = build_lattice(p, derive(p));
+  p.flow.jitter_seed = 2;
+  const InitialState two = build_lattice(p, derive(p));
+  ASSERT_EQ(one.particles.size(), two.particles.size());
+  std::size_t same = 0, differ = 0, fluid = 0;
+  for (std::size_t i = 0; i < one.particles.size(); ++i) {
+    EXPECT_EQ(norm(one.particles.x[i] - again.particles.x[i]), 0.0) << i;
+    if (one.particles.kind[i] != Kind::Fluid)
+      continue;
+    ++fluid;
+    (norm(one.particles.x[i] - two.particles.x[i]) == 0.0 ? same : differ) += 1;
+  }
+  // Only the particles that keep their sites near a surface under both seeds coincide.
+  EXPECT_GT(static_cast<double>(differ), 0.8 * static_cast<double>(fluid));
+  EXPECT_LT(static_cast<double>(same), 0.2 * static_cast<double>(fluid));
 }
 
 } // namespace
