@@ -38,6 +38,7 @@ void NoSlipScratch::resize(int threads, std::size_t n) {
   touched_.assign(team, {});
   bounded_.clear();
   rows_.clear();
+  near_.assign(n, 0);
   list_ = nullptr;
   builds_ = -1;
   factors_.assign(n, 1.0);
@@ -45,7 +46,7 @@ void NoSlipScratch::resize(int threads, std::size_t n) {
 
 std::size_t NoSlipScratch::bytes() const noexcept {
   std::size_t b = factors_.capacity() * sizeof(double) +
-                  (bounded_.capacity() + rows_.capacity()) * sizeof(std::size_t);
+                  (bounded_.capacity() + rows_.capacity()) * sizeof(std::size_t) + near_.capacity();
   for (const auto& p : parts_)
     b += p.capacity() * sizeof(Symmetric3);
   for (const auto& t : touched_)
@@ -72,26 +73,63 @@ std::size_t SphFluid::no_slip_bound(const VerletList& list, std::span<const Body
     out[i] = 1.0;
   scratch.bounded().clear();
   const int team = scratch.threads();
-  if (!scratch.rows_of(&list, list.builds())) { // the rows with a fluid-bead pair, once a build
+  std::vector<std::uint8_t>& near = scratch.near_bead();
+  if (!scratch.rows_of(&list, list.builds())) {
+    // Once a build: the fluid particles with a bead neighbour, then the rows that list one of
+    // them beside a boundary particle (its own row, the bead's, a wall's).
     std::vector<std::vector<std::size_t>> found(static_cast<std::size_t>(team));
+    std::fill(near.begin(), near.end(), std::uint8_t{0});
 #pragma omp parallel num_threads(team)
     {
       const int t = omp_get_thread_num();
+      std::vector<std::size_t>& marks = found[static_cast<std::size_t>(t)];
       std::vector<std::uint32_t> row(list.max_row());
       const auto [first, last] = thread_rows(n, t, omp_get_num_threads());
       for (std::size_t i = first; i < last; ++i) {
-        bool listed = false;
         if (kind[i] == Kind::Fluid) {
-          if (list.may_list_boundary(i)) {
-            const std::size_t m = list.decode_row(i, row.data());
-            for (std::size_t k = list.fluid_count(i); k < m && !listed; ++k)
-              listed = kind[row[k]] == Kind::Boundary && on_bead(row[k]);
-          }
-        } else {
-          listed = on_bead(i) && list.fluid_count(i) > 0;
+          if (!list.may_list_boundary(i))
+            continue;
+          const std::size_t m = list.decode_row(i, row.data());
+          for (std::size_t k = list.fluid_count(i); k < m; ++k)
+            if (kind[row[k]] == Kind::Boundary && on_bead(row[k])) {
+              marks.push_back(i);
+              break;
+            }
+        } else if (on_bead(i)) {
+          const std::size_t m = list.decode_row(i, row.data());
+          for (std::size_t k = 0; k < list.fluid_count(i) && k < m; ++k)
+            marks.push_back(row[k]);
         }
-        if (listed)
-          found[static_cast<std::size_t>(t)].push_back(i);
+      }
+    }
+    for (const auto& marks : found)
+      for (const std::size_t i : marks)
+        near[i] = 1;
+#pragma omp parallel num_threads(team)
+    {
+      const int t = omp_get_thread_num();
+      std::vector<std::size_t>& listed = found[static_cast<std::size_t>(t)];
+      listed.clear();
+      std::vector<std::uint32_t> row(list.max_row());
+      const auto [first, last] = thread_rows(n, t, omp_get_num_threads());
+      for (std::size_t i = first; i < last; ++i) {
+        bool keep = false;
+        if (kind[i] == Kind::Fluid) {
+          if (near[i] != 0 && list.may_list_boundary(i)) {
+            const std::size_t m = list.decode_row(i, row.data());
+            for (std::size_t k = list.fluid_count(i); k < m && !keep; ++k)
+              keep = kind[row[k]] == Kind::Boundary;
+          }
+        } else if (list.fluid_count(i) > 0) {
+          keep = on_bead(i);
+          if (!keep) { // a wall's row: does it list a fluid particle beside a bead?
+            const std::size_t m = list.decode_row(i, row.data());
+            for (std::size_t k = 0; k < list.fluid_count(i) && k < m && !keep; ++k)
+              keep = near[row[k]] != 0;
+          }
+        }
+        if (keep)
+          listed.push_back(i);
       }
     }
     scratch.rows().clear();
@@ -130,13 +168,17 @@ std::size_t SphFluid::no_slip_bound(const VerletList& list, std::span<const Body
     for (std::size_t r = first; r < last; ++r) {
       const std::size_t i = rows[r];
       const std::size_t m = list.decode_row(i, row.data());
-      if (kind[i] == Kind::Fluid) { // its bead neighbours, after its fluid ones
+      if (kind[i] == Kind::Fluid) { // a fluid particle beside a bead: all its boundary pairs
         for (std::size_t k = list.fluid_count(i); k < m; ++k)
-          if (kind[row[k]] == Kind::Boundary && on_bead(row[k]))
+          if (kind[row[k]] == Kind::Boundary)
             add(i, row[k]);
-      } else {
+      } else if (on_bead(i)) {
         for (std::size_t k = 0; k < list.fluid_count(i); ++k)
           add(row[k], i);
+      } else { // a wall: its pairs with the fluid particles beside a bead
+        for (std::size_t k = 0; k < list.fluid_count(i); ++k)
+          if (near[row[k]] != 0)
+            add(row[k], i);
       }
     }
   }

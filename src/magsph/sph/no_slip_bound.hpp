@@ -13,10 +13,11 @@
 /// narrower than the lattice spacing between two bodies at contact (docs/VALIDATION.md,
 /// "Close-range interactions"). There the viscous term of every one of its boundary pairs is
 /// scaled by 1 / (dt lambda_max(B_i)), on both sides of the pair, so momentum is kept; every
-/// other particle keeps the factor 1, and its pairs their bits. B_i sums the pairs with the
-/// particles of beads only: the walls' are most of a walled cell's boundary pairs, a flat wall
-/// alone catches no fluid, and skipping them keeps the pass to a small part of the step (at a
-/// bead touching a wall, the wall's share of the coupling is not counted).
+/// other particle keeps the factor 1, and its pairs their bits. B_i is summed for the fluid
+/// particles with a bead neighbour only, over all their boundary pairs, the walls' included (a
+/// bead near a wall catches fluid between the two): the walls' pairs are most of a walled
+/// cell's boundary pairs, a flat wall alone catches no fluid, and visiting only the rows beside
+/// a bead keeps the pass to a small part of the step.
 
 #include <array>
 #include <cstddef>
@@ -51,10 +52,12 @@ public:
   }
   /// The particles whose factor the last pass set below 1.
   std::vector<std::size_t>& bounded() noexcept { return bounded_; }
-  /// The rows that list a pair of a fluid particle and a bead particle, in order, found once
-  /// for each build of a list (\p list and its build count \p builds): whether a row is
-  /// one changes only when the list does.
+  /// The rows that list a pair of a boundary particle and a fluid particle with a bead
+  /// neighbour, found once for each build of a list (\p list and its build count \p builds):
+  /// which rows they are changes only when the list does.
   std::vector<std::size_t>& rows() noexcept { return rows_; }
+  /// 1 for the fluid particles with a bead neighbour at the last build of the rows, else 0.
+  std::vector<std::uint8_t>& near_bead() noexcept { return near_; }
   bool rows_of(const void* list, std::int64_t builds) const noexcept {
     return list == list_ && builds == builds_;
   }
@@ -72,6 +75,7 @@ private:
   std::vector<std::vector<std::size_t>> touched_;
   std::vector<std::size_t> bounded_;
   std::vector<std::size_t> rows_;
+  std::vector<std::uint8_t> near_;
   const void* list_ = nullptr;
   std::int64_t builds_ = -1;
   std::vector<double> factors_;

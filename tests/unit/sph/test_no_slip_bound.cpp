@@ -3,7 +3,8 @@
 // velocity and 1/(dt lambda_max) beyond; a disordered sheared fluid between walls around a
 // bead has no particle to bound, and the force pass with every factor 1 is the pass without the
 // bound to the bit; a fluid particle pushed into the bead is bounded, on one thread and two
-// alike, and the bounded pass keeps the total momentum.
+// alike, and the bounded pass keeps the total momentum; a particle caught between a bead and a
+// wall is bounded through the wall's pairs and the bead's together.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -75,6 +76,16 @@ std::pair<std::vector<double>, std::size_t> factors(const Simulation& sim, Parti
   return {std::vector<double>(bound.factors().begin(), bound.factors().end()), n};
 }
 
+/// Every pair's force is scaled on both sides: the accelerations \p a (one mass) sum to zero.
+void expect_momentum_kept(const std::vector<Vec3>& a) {
+  Vec3 total{}, scale{};
+  for (const Vec3& ai : a)
+    total += ai, scale += Vec3{std::abs(ai.x), std::abs(ai.y), std::abs(ai.z)};
+  EXPECT_LT(std::abs(total.x), 1e-12 * scale.x);
+  EXPECT_LT(std::abs(total.y), 1e-12 * scale.y);
+  EXPECT_LT(std::abs(total.z), 1e-12 * scale.z);
+}
+
 /// A disordered sheared fluid between walls, with a bead of radius 0.6 (2.4 dx) at the centre.
 SimulationParams walls_and_a_bead() {
   SimulationParams p = testing_support::disordered_box(BoxParams::Kind::Walls, 2.0, 2.0, 2.5);
@@ -126,15 +137,46 @@ TEST(NoSlipBound, BoundsAFluidParticlePushedIntoABeadAndKeepsTheMomentum) {
   EXPECT_NEAR(f2[caught], f[caught], 1e-12 * f[caught]);
   // Each pair's force is scaled on both sides: the accelerations still sum to zero.
   const std::vector<Vec3> a = accelerations(sim, s, f);
-  Vec3 total{}, scale{};
-  for (const Vec3& ai : a)
-    total += ai, scale += Vec3{std::abs(ai.x), std::abs(ai.y), std::abs(ai.z)};
-  EXPECT_LT(std::abs(total.x), 1e-12 * scale.x);
-  EXPECT_LT(std::abs(total.y), 1e-12 * scale.y);
-  EXPECT_LT(std::abs(total.z), 1e-12 * scale.z);
+  expect_momentum_kept(a);
   // And the caught particle is pulled less hard than without the bound.
   const std::vector<Vec3> plain = accelerations(sim, s, {});
   EXPECT_NE(norm(a[caught] - plain[caught]), 0.0);
+}
+
+/// The fluid particle of \p s nearest \p at, moved to \p to.
+std::size_t move_nearest_fluid(ParticleStore& s, Vec3 at, Vec3 to) {
+  std::size_t best = s.size();
+  for (std::size_t i = 0; i < s.size(); ++i)
+    if (s.kind[i] == Kind::Fluid &&
+        (best == s.size() || norm2(s.x[i] - at) < norm2(s.x[best] - at)))
+      best = i;
+  s.x[best] = to;
+  return best;
+}
+
+TEST(NoSlipBound, CountsTheWallsPairsOfAParticleCaughtBetweenABeadAndAWall) {
+  // A bead of radius 0.6 with its pole 0.2 (0.8 dx) above the bottom wall (z = 0), and a
+  // fluid particle under the pole in the middle of the gap, z = 0.1, which the bead and the
+  // wall hold about evenly: dt lambda_max = 1.06 for both together, about half for either
+  // alone, so it is bounded only because the wall's pairs are counted (the test fails with
+  // them left out).
+  SimulationParams p = testing_support::disordered_box(BoxParams::Kind::Walls, 2.0, 2.0, 2.5);
+  BeadSpec b;
+  b.center = {1.0, 1.0, 0.8};
+  b.radius = 0.6;
+  p.beads.beads.push_back(b);
+  const Simulation sim(p);
+  ParticleStore s = sim.particles();
+  const std::size_t beside = move_nearest_fluid(s, {1.0, 1.0, 0.125}, {1.0, 1.0, 0.1});
+  const auto [f, bounded] = factors(sim, s, 1);
+  EXPECT_LT(f[beside], 1.0);
+  EXPECT_GT(f[beside], 0.0);
+  const auto [f2, bounded2] = factors(sim, s, 2);
+  EXPECT_EQ(bounded2, bounded);
+  EXPECT_NEAR(f2[beside], f[beside], 1e-12 * f[beside]);
+  // Momentum is kept with the walls' pairs scaled too.
+  const std::vector<Vec3> a = accelerations(sim, s, f);
+  expect_momentum_kept(a);
 }
 
 } // namespace
