@@ -217,13 +217,10 @@ TEST(CloseRange, ReferenceSolutionsHaveTheirLimits) {
 // 1. Two free beads pushed together by a constant force
 // ---------------------------------------------------------------------------------------
 
-TEST(CloseRange, PushedPairSettlesWhereRepulsionBalancesThePush) {
-  // Beads of radius a on the x axis of a periodic box, pushed together by +-F from a gap of
-  // 0.3a, with the default dt (the fluid's viscous bound) and the default semi-implicit
-  // lubrication. At rest the fluid exerts nothing, so the gap settles where eq. (6) balances
-  // F: F = F_rep tau / (e^(tau s) - 1), s_eq = ln(1 + F_rep tau / F) / tau = 3.10e-3 a at
-  // F = 1 (the paper's F0 = 1.18 is of this size). The approach is lubrication-limited,
-  // ds/dt ~ -4 F s / (6 pi eta0 a^2), e-folding in 2.4 time units.
+/// Beads of radius a on the x axis of a periodic box, pushed together by +-F = 1 from a gap of
+/// 0.3a, with the default dt (the fluid's viscous bound) and the default semi-implicit
+/// lubrication.
+SimulationParams pushed_pair_params() {
   SimulationParams p = close_range_params(BoxParams::Kind::Periodic, 7.2, 5.4, 5.4);
   const double force = 1.0, s0 = 0.3, x0 = 3.6, half = kRadius + 0.5 * s0;
   BeadSpec b;
@@ -234,6 +231,16 @@ TEST(CloseRange, PushedPairSettlesWhereRepulsionBalancesThePush) {
   b.center = {x0 + half, 2.7, 2.7};
   b.force = {-force, 0.0, 0.0};
   p.beads.beads.push_back(b);
+  return p;
+}
+
+TEST(CloseRange, PushedPairSettlesWhereRepulsionBalancesThePush) {
+  // At rest the fluid exerts nothing, so the gap settles where eq. (6) balances F:
+  // F = F_rep tau / (e^(tau s) - 1), s_eq = ln(1 + F_rep tau / F) / tau = 3.10e-3 a at
+  // F = 1 (the paper's F0 = 1.18 is of this size). The approach is lubrication-limited,
+  // ds/dt ~ -4 F s / (6 pi eta0 a^2), e-folding in 2.4 time units.
+  const SimulationParams p = pushed_pair_params();
+  const double force = 1.0;
   Simulation sim(p);
   ASSERT_EQ(sim.derived().dt.limiting, "viscous");
   const double dt = sim.dt();
@@ -311,8 +318,26 @@ TEST(CloseRange, PushedPairSettlesWhereRepulsionBalancesThePush) {
   // are coupled to both beads more stiffly than the step resolves; without the no-slip bound
   // (fluid.no_slip_bound = false) their velocity flips sign from step to step and grows, and
   // the SPH force on the beads reaches 11-13 F (docs/VALIDATION.md, "Close-range
-  // interactions"). With it the fluid's force after contact stays a small part of F.
+  // interactions"). With it the fluid's force after contact stays a small part of F, and
+  // the watch on the beads' force sees no step-to-step alternation.
   EXPECT_LT(max_sph_after_contact, 0.5 * force);
+  EXPECT_EQ(sim.force_alternation().episodes(), 0);
+}
+
+TEST(CloseRange, WithoutTheNoSlipBoundThePushedPairsForceAlternatesAndIsWatched) {
+  // The pair above with fluid.no_slip_bound = false: from contact (t ~ 14) the caught
+  // particles' velocity flips sign from step to step, and the watch on the beads' force
+  // (force_alternation.hpp) counts it; before contact it sees nothing.
+  SimulationParams p = pushed_pair_params();
+  p.fluid.no_slip_bound = false;
+  Simulation sim(p);
+  while (sim.time() < 20.0)
+    sim.step();
+  measured("push_unbounded_alternation_episodes",
+           static_cast<double>(sim.force_alternation().episodes()));
+  measured("push_unbounded_alternation_first_time", sim.force_alternation().first_time());
+  EXPECT_GE(sim.force_alternation().episodes(), 1);
+  EXPECT_GT(sim.force_alternation().first_time(), 10.0);
 }
 
 // ---------------------------------------------------------------------------------------
@@ -424,6 +449,9 @@ TEST(CloseRange, SphereDrivenTowardAWallFollowsBrenner) {
   measured("wall_Fs_over_6pi_eta_a2_V_at_0.02a", fs);
   EXPECT_NEAR(fs, wall_resistance(0.02) * 0.02, 0.05); // 5%: the SPH part is 9% of the total
   check_ratios(r.by_default, {0.02, 0.05}, {0.5, 0.6}, "wall, default s_c = 0.5a");
+  // This registry does not alternate at the default dt (wall_approach.toml's does, from
+  // 0.446a: docs/VALIDATION.md, item 2).
+  EXPECT_EQ(sim.force_alternation().episodes(), 0);
 }
 
 TEST(CloseRange, SqueezedPairFollowsTheTwoSphereResistance) {

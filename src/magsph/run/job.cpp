@@ -224,8 +224,14 @@ JobResult run_job(const JobOptions& o) {
   if (o.log) {
     // Fluid caught in a gap narrower than dx between bodies (no_slip_bound.hpp): how often.
     const std::int64_t bounded = sim.no_slip_bounded();
-    const std::string caught =
+    std::string caught =
         bounded > 0 ? fmt::format(", no-slip coupling bounded at {} particle-steps", bounded) : "";
+    const ForceAlternation& alternation = sim.force_alternation();
+    if (alternation.episodes() > 0)
+      caught += fmt::format(", the force on a bead alternated step to step in {} episode(s) from "
+                            "t = {:.6g} [T] (largest swing {:.3g} [M L T^-2])",
+                            alternation.episodes(), alternation.first_time(),
+                            alternation.largest_swing());
     *o.log << fmt::format("{} at step {} after {} steps in {} ({:.3g} particle-steps/s, "
                           "neighbour list rebuilt {} times{}); output in {}\n",
                           record.status, result.step, result.summary.steps,

@@ -52,6 +52,7 @@ RunSummary run(Simulation& sim, std::vector<std::unique_ptr<Sampler>>& samplers,
 
   if (options.sample_at_start)
     sample_all();
+  bool warned = false;
   while (sim.step_index() < options.end_step) {
     if ((options.stop && options.stop->load()) || sim.step_index() == options.stop_at_step) {
       summary.interrupted = true;
@@ -60,6 +61,16 @@ RunSummary run(Simulation& sim, std::vector<std::unique_ptr<Sampler>>& samplers,
     sim.step();
     ++summary.steps;
     const std::int64_t step = sim.step_index();
+    if (options.progress && !warned && sim.force_alternation().episodes() > 0) {
+      // Once a run: its last line counts the episodes (job.cpp).
+      *options.progress << (options.terminal ? "\n" : "")
+                        << fmt::format("warning: at t = {:.6g} [T] the fluid's force on a bead "
+                                       "flips from step to step, an unstable time step near a "
+                                       "contact; time.dt_safety = 0.8 removes it (docs/MODEL.md, "
+                                       "\"The no-slip coupling's bound\")\n",
+                                       sim.force_alternation().first_time());
+      warned = true;
+    }
     if (step % options.every == 0 || step == options.end_step)
       sample_all();
     auto now = Clock::now();

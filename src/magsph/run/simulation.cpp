@@ -81,6 +81,13 @@ void Simulation::compute_forces(double t) {
         store_.a[i] += g;
   }
   bodies_.gather(store_, derived_.mass);
+  const auto& all = bodies_.bodies();
+  if (all.size() > static_cast<std::size_t>(first_bead_body_)) { // the fluid's force alone
+    bead_forces_.resize(all.size() - static_cast<std::size_t>(first_bead_body_));
+    for (std::size_t b = 0; b < bead_forces_.size(); ++b)
+      bead_forces_[b] = all[static_cast<std::size_t>(first_bead_body_) + b].force;
+    alternation_.observe(bead_forces_, t);
+  }
   interactions_.add_forces(t, surfaces_, bodies_, box_);
 }
 

@@ -22,6 +22,7 @@
 #include "magsph/interactions/bead_interactions.hpp"
 #include "magsph/neighbour/thread_scratch.hpp"
 #include "magsph/neighbour/verlet_list.hpp"
+#include "magsph/rigid/force_alternation.hpp"
 #include "magsph/rigid/rigid_bodies.hpp"
 #include "magsph/setup/derived.hpp"
 #include "magsph/setup/lattice_builder.hpp"
@@ -78,6 +79,9 @@ public:
   /// Fluid particle-steps whose coupling to the bodies the no-slip bound has bounded, since this
   /// object was made (no_slip_bound.hpp).
   std::int64_t no_slip_bounded() const noexcept { return no_slip_bounded_; }
+  /// The watch on the fluid's force on the beads for a step that alternates (an unstable
+  /// explicit step near a contact), since this object was made (force_alternation.hpp).
+  const ForceAlternation& force_alternation() const noexcept { return alternation_; }
   /// The SPH fluid's pair passes (kernel, equation of state, eq. (1)'s coefficients).
   const SphFluid& fluid() const noexcept { return fluid_; }
   /// Close-range bead interactions and the magnetic field.
@@ -139,6 +143,8 @@ private:
   ThreadScratch shift_scratch_;      ///< its helper-thread arrays (sized only with shifting on)
   NoSlipScratch no_slip_;            ///< the no-slip bound's arrays (sized only with beads)
   std::int64_t no_slip_bounded_ = 0; ///< fluid particle-steps bounded so far (this process)
+  ForceAlternation alternation_;
+  std::vector<Vec3> bead_forces_; ///< the fluid's force on each body after the walls
   double dt_ = 0.0;
   double time_ = 0.0;
   std::int64_t step_ = 0;
