@@ -38,7 +38,7 @@ Simulation::Simulation(const SimulationParams& params, InitialState state)
   scratch_.resize(resolve_threads(params_.threads), store_.size());
   if (continuity())
     rate_.resize(store_.size());
-  // The bound sums the pairs with bead particles (no_slip_bound.hpp): none without beads.
+  // The bound visits the fluid particles beside a bead (no_slip_bound.hpp): none without beads.
   if (params_.fluid.no_slip_bound &&
       std::any_of(surfaces_.begin(), surfaces_.end(),
                   [](const BodyGeometry& b) { return b.shape == BodyGeometry::Shape::Sphere; }))

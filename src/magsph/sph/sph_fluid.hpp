@@ -105,8 +105,8 @@ public:
   /// that keeps its coupling to the bodies within what a step of \p dt resolves
   /// (no_slip_bound.hpp), from the densities and pressures of the last density pass; written
   /// to scratch.factors() (1 for boundary particles and for every fluid particle that needs no
-  /// bound). Returns the number of fluid particles bounded. Visits only the pairs of a fluid
-  /// particle with a bead particle (the walls' are left out: no_slip_bound.hpp).
+  /// bound). Returns the number of fluid particles bounded. Visits only the fluid particles
+  /// with a bead neighbour, all their boundary pairs (the walls' too: no_slip_bound.hpp).
   std::size_t no_slip_bound(const VerletList& list, std::span<const BodyGeometry> surfaces,
                             const ParticleStore& s, double dt, NoSlipScratch& scratch) const;
 

@@ -108,6 +108,17 @@ TEST(NoSlipBound, BoundsNoParticleOfADisorderedFluidBetweenWallsAroundABead) {
         << "particle " << i;
 }
 
+/// The fluid particle of \p s nearest \p at, moved to \p to.
+std::size_t move_nearest_fluid(ParticleStore& s, Vec3 at, Vec3 to) {
+  std::size_t best = s.size();
+  for (std::size_t i = 0; i < s.size(); ++i)
+    if (s.kind[i] == Kind::Fluid &&
+        (best == s.size() || norm2(s.x[i] - at) < norm2(s.x[best] - at)))
+      best = i;
+  s.x[best] = to;
+  return best;
+}
+
 TEST(NoSlipBound, BoundsAFluidParticlePushedIntoABeadAndKeepsTheMomentum) {
   const Simulation sim(walls_and_a_bead());
   ParticleStore s = sim.particles();
@@ -115,18 +126,15 @@ TEST(NoSlipBound, BoundsAFluidParticlePushedIntoABeadAndKeepsTheMomentum) {
   const Vec3 centre{1.0, 1.0, 1.25};
   // A boundary particle of the bead's outer layer (depth below dx) and the fluid particle
   // nearest it, moved to a fifth of dx from it, radially outward: inside the bead's surface.
-  std::size_t wall_side = s.size(), caught = s.size();
+  std::size_t wall_side = s.size();
   for (std::size_t i = 0; i < s.size(); ++i)
     if (s.kind[i] == Kind::Boundary && norm(s.x[i] - centre) > 0.6 - dx &&
         norm(s.x[i] - centre) < 0.6)
       wall_side = i;
   ASSERT_LT(wall_side, s.size());
-  for (std::size_t i = 0; i < s.size(); ++i)
-    if (s.kind[i] == Kind::Fluid && (caught == s.size() || norm2(s.x[i] - s.x[wall_side]) <
-                                                               norm2(s.x[caught] - s.x[wall_side])))
-      caught = i;
   const Vec3 out = s.x[wall_side] - centre;
-  s.x[caught] = s.x[wall_side] + out * (0.2 * dx / norm(out));
+  const std::size_t caught =
+      move_nearest_fluid(s, s.x[wall_side], s.x[wall_side] + out * (0.2 * dx / norm(out)));
   ASSERT_LT(norm(s.x[caught] - centre), 0.6);
   const auto [f, bounded] = factors(sim, s, 1);
   EXPECT_GE(bounded, 1u);
@@ -141,17 +149,6 @@ TEST(NoSlipBound, BoundsAFluidParticlePushedIntoABeadAndKeepsTheMomentum) {
   // And the caught particle is pulled less hard than without the bound.
   const std::vector<Vec3> plain = accelerations(sim, s, {});
   EXPECT_NE(norm(a[caught] - plain[caught]), 0.0);
-}
-
-/// The fluid particle of \p s nearest \p at, moved to \p to.
-std::size_t move_nearest_fluid(ParticleStore& s, Vec3 at, Vec3 to) {
-  std::size_t best = s.size();
-  for (std::size_t i = 0; i < s.size(); ++i)
-    if (s.kind[i] == Kind::Fluid &&
-        (best == s.size() || norm2(s.x[i] - at) < norm2(s.x[best] - at)))
-      best = i;
-  s.x[best] = to;
-  return best;
 }
 
 TEST(NoSlipBound, CountsTheWallsPairsOfAParticleCaughtBetweenABeadAndAWall) {
