@@ -9,8 +9,8 @@
 /// fourth double is masked off, so the last element of an array is read safely) and a register
 /// transpose, 8 loads and 11 shuffles for 24 doubles, the PairFactors records one 128-bit load
 /// a neighbour (pair_sum_lanes), and a hardware gather per scalar array;
-/// the rest of a row (the density pass's and the isotropic force rows'; the other force rows
-/// run their last block in the lanes of pair_lanes.hpp), and every row without AVX-512, takes
+/// the rest of an isotropic force row (the other force rows and the density rows run their
+/// last block in the lanes of pair_lanes.hpp), and every row without AVX-512, takes
 /// scalar loads, kept out of GCC's vectoriser, whose emulated gathers they replace
 /// (docs/PERFORMANCE.md, "Where the time goes").
 

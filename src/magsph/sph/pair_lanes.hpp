@@ -3,9 +3,10 @@
 /// The force pass's eq. (1) pair term, and the concentration gradient's pair term that particle
 /// shifting adds to it or the continuity equation's, for one block of eight listed fluid
 /// neighbours, from the gather to the result in AVX-512 registers, without the unit-stride buffers
-/// the portable loop goes through (docs/PERFORMANCE.md, "Where the time goes"). Every lane runs
-/// the operations of fluid_pair_term, concentration_pair_term and continuity_pair_term
-/// (fluid_pair_term.hpp; 1/r by inverse_sqrt's VRSQRT14 and Newton steps in both) in the same
+/// the portable loop goes through (docs/PERFORMANCE.md, "Where the time goes"); and the density
+/// pass's W the same way. Every lane runs the operations of fluid_pair_term,
+/// concentration_pair_term and continuity_pair_term (fluid_pair_term.hpp; 1/r by inverse_sqrt's
+/// VRSQRT14 and Newton steps in both), or of the density pass's QuinticKernel::value, in the same
 /// order, without fused multiply-adds (the project is compiled with -ffp-contract=off), so a
 /// block gives bit for bit what the portable loop gives and the pass's result does not depend on
 /// which path a pair takes (PairLanes.* compare every lane).
@@ -21,7 +22,7 @@ namespace magsph::detail {
 struct PairLaneConstants {
   __m512d length_x, length_y, length_z;             ///< box lengths
   __m512d inv_length_x, inv_length_y, inv_length_z; ///< 1/L periodic, 0 otherwise
-  __m512d inv_h, derivative_factor;                 ///< 1/h, -5 sigma / h
+  __m512d inv_h, derivative_factor, sigma;          ///< 1/h, -5 sigma / h, sigma
   __m512d visc, inv_m, r2_floor;                    ///< (D + 2) eta0, 1/m, r^2 floor
 
   explicit PairLaneConstants(const FluidPairConstants& c) noexcept
@@ -32,8 +33,8 @@ struct PairLaneConstants {
         inv_length_z(_mm512_set1_pd(c.box.inverse_length().z)),
         inv_h(_mm512_set1_pd(1.0 / c.kernel.h())),
         derivative_factor(_mm512_set1_pd(-5.0 * c.kernel.sigma() * (1.0 / c.kernel.h()))),
-        visc(_mm512_set1_pd(c.visc)), inv_m(_mm512_set1_pd(c.inv_m)),
-        r2_floor(_mm512_set1_pd(c.r2_floor)) {}
+        sigma(_mm512_set1_pd(c.kernel.sigma())), visc(_mm512_set1_pd(c.visc)),
+        inv_m(_mm512_set1_pd(c.inv_m)), r2_floor(_mm512_set1_pd(c.r2_floor)) {}
 };
 
 inline __m512d mul(__m512d a, __m512d b) noexcept {
@@ -91,6 +92,31 @@ inline __m512d kernel_derivative(const PairLaneConstants& c, __m512d r) noexcept
   const __m512d e = _mm512_max_pd(sub(broadcast(1.0), q), zero);
   return mul(c.derivative_factor,
              add(sub(pow4(a), mul(broadcast(6.0), pow4(b))), mul(broadcast(15.0), pow4(e))));
+}
+
+/// W(r) of the eight pairs (QuinticKernel::value): the clamps as in kernel_derivative,
+/// pow5(t) = ((t t)(t t)) t.
+inline __m512d kernel_value(const PairLaneConstants& c, __m512d r) noexcept {
+  const __m512d q = mul(r, c.inv_h), zero = _mm512_setzero_pd();
+  const auto pow5 = [](__m512d t) {
+    const __m512d t2 = mul(t, t);
+    return mul(mul(t2, t2), t);
+  };
+  const __m512d a = _mm512_max_pd(sub(broadcast(3.0), q), zero);
+  const __m512d b = _mm512_max_pd(sub(broadcast(2.0), q), zero);
+  const __m512d e = _mm512_max_pd(sub(broadcast(1.0), q), zero);
+  return mul(c.sigma,
+             add(sub(pow5(a), mul(broadcast(6.0), pow5(b))), mul(broadcast(15.0), pow5(e))));
+}
+
+/// The density pass's W(r_ij) of i and each of its eight neighbours idx[0..7], r the square
+/// root of r^2 as density_row (sph_fluid.cpp) takes it: its portable loop's operations in the
+/// same order, so every lane is that loop's value to the bit.
+template <bool Wrap = true>
+inline __m512d density_lanes(const PairLaneConstants& c, const Vec3 xi, const Vec3* x,
+                             const std::uint32_t* idx) noexcept {
+  const Lanes3 r = separations<Wrap>(c, xi, x, idx);
+  return kernel_value(c, _mm512_sqrt_pd(dot(r, r)));
 }
 
 /// inverse_sqrt (fluid_pair_term.hpp) of eight values: VRSQRT14's estimate and two Newton

@@ -74,6 +74,35 @@ double density_row(const Box box, const QuinticKernel kernel, const Vec3 xi,
   return di;
 }
 
+#if MAGSPH_LANE_GATHER
+/// density_row with each block of eight pairs in AVX-512 registers (density_lanes, bit for bit
+/// the portable loop's W), the last one padded with copies of its last pair; the W are summed
+/// and scattered in row order as there.
+template <bool Wrap>
+double density_row_lanes(const detail::PairLaneConstants& lanes, const Vec3 xi,
+                         std::span<const std::uint32_t> row, const Vec3* __restrict x,
+                         double* __restrict out) {
+  using namespace detail;
+  const std::uint32_t* idx = row.data();
+  const std::size_t m = row.size();
+  double di = 0.0;
+  for (std::size_t k0 = 0; k0 < m; k0 += kChunk) {
+    const std::size_t len = std::min(kChunk, m - k0);
+    alignas(64) double w[kChunk];
+    for (std::size_t b = 0; b < len; b += kGatherLanes) {
+      alignas(32) std::uint32_t padded[kGatherLanes];
+      const std::uint32_t* block = whole_block(idx + k0 + b, len - b, padded);
+      _mm512_store_pd(w + b, density_lanes<Wrap>(lanes, xi, x, block));
+    }
+    for (std::size_t k = 0; k < len; ++k) {
+      di += w[k];
+      out[idx[k0 + k]] += w[k];
+    }
+  }
+  return di;
+}
+#endif
+
 /// The sums a fluid row returns: the acceleration of i from its fluid neighbours and, when
 /// asked for, their part of grad C_i or of dd_i/dt.
 struct RowSums {
@@ -275,13 +304,22 @@ void SphFluid::compute_density(const VerletList& list, ParticleStore& s,
     const int t = omp_get_thread_num();
     double* out = scratch.scalar(t, d);
     std::vector<std::uint32_t> row(list.max_row());
+#if MAGSPH_LANE_GATHER
+    const detail::PairLaneConstants lanes(FluidPairConstants{box_, kernel_, 0.0, 0.0, 0.0, 0.0});
+#endif
     const auto [first, last] = scratch.rows(n, t, omp_get_num_threads());
     for (std::size_t i = first; i < last; ++i) {
       const Vec3 xi = x[i];
       const std::size_t m = list.decode_row(i, row.data());
       const bool plain = far_from_periodic_faces(box_, xi, list.radius(), wrapped);
-      const double di = plain ? density_row<false>(box_, kernel_, xi, {row.data(), m}, x, out)
-                              : density_row<true>(box_, kernel_, xi, {row.data(), m}, x, out);
+      const std::span<const std::uint32_t> r{row.data(), m};
+#if MAGSPH_LANE_GATHER
+      const double di = plain ? density_row_lanes<false>(lanes, xi, r, x, out)
+                              : density_row_lanes<true>(lanes, xi, r, x, out);
+#else
+      const double di = plain ? density_row<false>(box_, kernel_, xi, r, x, out)
+                              : density_row<true>(box_, kernel_, xi, r, x, out);
+#endif
       out[i] += di;
     }
 #pragma omp barrier

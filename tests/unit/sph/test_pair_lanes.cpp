@@ -1,9 +1,11 @@
 // The force pass's AVX-512 lanes: every lane equals the portable pair term bit for bit, in a
 // periodic box and between walls, for pairs across the periodic boundary, beyond the cut-off
-// and coincident; the same for the concentration gradient's and the continuity rate's lanes.
+// and coincident; the same for the concentration gradient's and the continuity rate's lanes,
+// and for the density pass's W.
 // Without AVX-512 there are no lanes to test (the sanitizer build).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdint>
 #include <random>
 #include <utility>
@@ -157,6 +159,31 @@ void expect_rate_lanes_equal_pair_terms(const Box& box) {
     }
   });
   EXPECT_GT(nonzero, 100U);
+}
+
+// Every lane of density_lanes against the density pass's portable W(|r_ij|), minimum image.
+void expect_density_lanes_equal_kernel_values(const Box& box) {
+  std::size_t inside = 0, beyond = 0;
+  for_each_block(box, [&](const FluidPairConstants& c, const detail::PairLaneConstants& lanes,
+                          const Particles& s, std::uint32_t i, const std::uint32_t* idx) {
+    alignas(64) double got[8];
+    _mm512_store_pd(got, detail::density_lanes(lanes, s.x[i], s.x.data(), idx));
+    for (std::size_t k = 0; k < 8; ++k) {
+      const std::uint32_t j = idx[k];
+      const double want = c.kernel.value(std::sqrt(norm2(box.min_image(s.x[i] - s.x[j]))));
+      ASSERT_EQ(got[k], want) << "i " << i << " j " << j;
+      inside += want > 0.0;
+      beyond += want == 0.0;
+    }
+  });
+  // Pairs on both sides of the cut-off, where W's last branch clamps to zero.
+  EXPECT_GT(inside, 100U);
+  EXPECT_GT(beyond, 20U);
+}
+
+TEST(PairLanes, DensityLanesEqualThePortableKernelValue) {
+  expect_density_lanes_equal_kernel_values(Box({1.8, 1.8, 1.8}, {true, true, true}));
+  expect_density_lanes_equal_kernel_values(Box({1.8, 1.8, 1.8}, {true, true, false}));
 }
 
 TEST(PairLanes, RateLanesEqualThePortablePairTerm) {
