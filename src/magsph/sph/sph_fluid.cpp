@@ -12,6 +12,7 @@
 #include "magsph/sph/fluid_pair_term.hpp"
 #include "magsph/sph/neighbour_gather.hpp"
 #include "magsph/sph/pair_lanes.hpp"
+#include "magsph/sph/wall_pair_lanes.hpp"
 
 namespace magsph {
 namespace {
@@ -479,6 +480,13 @@ void SphFluid::compute_forces(const VerletList& list, std::span<const BodyGeomet
     return kind[j] == Kind::Boundary ? v[i] - morris(i, j) : morris(j, i) - v[j];
   };
 
+#if MAGSPH_LANE_GATHER
+  // The plane walls' pairs take AVX-512 lanes with the literal viscous term and without grad C.
+  const bool wall_lanes = wall_lanes_ && isotropy == 0.0 && !grad_c;
+  const detail::WallLaneConstants wall_constants(c, max_ratio, rigid);
+  const double* depth = s.depth.data();
+#endif
+
   // The rows, with the fluid pairs' kernel a type: its Plain and Wrapped row functions are
   // inlined into the loop (RowKernels).
   const auto pass = [&]<class Kernels>(Kernels) {
@@ -520,15 +528,15 @@ void SphFluid::compute_forces(const VerletList& list, std::span<const BodyGeomet
         // ones) count only where they belong to another body; most are of the same wall or bead,
         // skipped before any geometry, and without the background pressure none is visited.
         const std::size_t m_end = fluid_i || between_bodies ? m : list.fluid_count(i);
-        for (std::size_t k = m_fluid; k < m_end; ++k) {
-          const std::uint32_t j = row[k];
+        const auto boundary_pair = [&](const std::uint32_t j, Vec3& fsum, double& rsum, Vec3& gsum)
+            __attribute__((always_inline)) {
           const bool fluid_j = kind[j] == Kind::Fluid;
           if (!fluid_i && !fluid_j && surface[i] == surface[j])
-            continue;
+            return;
           const Vec3 rij = box_.separation(xi, x[j]);
           const double r2 = norm2(rij);
           if (r2 >= rc2 || r2 == 0.0)
-            continue;
+            return;
           if (grad_c && fluid_j) { // a boundary particle's row: grad C_j's pair, as a fluid row's
             const ConcentrationPair q = concentration_pair_term(c, xi - x[j], inv_d[j], inv_d[i]);
             gout[j] -= q.to_j;
@@ -537,9 +545,9 @@ void SphFluid::compute_forces(const VerletList& list, std::span<const BodyGeomet
             const double r = std::sqrt(r2);
             const Vec3 f = rij * (-p_background * (inv_di2 + factors[j].inv_d2) *
                                   kernel_.derivative(r) / r * inv_m);
-            fi += f;
+            fsum += f;
             out[j] -= f;
-            continue;
+            return;
           }
           const Vec3 vij = relative_velocity(i, j);
           const double r = std::sqrt(r2);
@@ -548,7 +556,7 @@ void SphFluid::compute_forces(const VerletList& list, std::span<const BodyGeomet
           if (rate) { // with each particle's own velocity: the summed density's derivative
             const double term = dot(rij, v[i] - v[j]) * wp * inv_r;
             if (fluid_i)
-              ri += term;
+              rsum += term;
             else
               rout[j] += term;
           }
@@ -562,11 +570,96 @@ void SphFluid::compute_forces(const VerletList& list, std::span<const BodyGeomet
           const double scale =
               (-(factors[i].p_over_d2 + factors[j].p_over_d2) + visc_term) * wp * inv_r * inv_m;
           const Vec3 f = rij * scale;
-          fi += f;
+          fsum += f;
           out[j] -= f;
           if (grad_c && fluid_i) // j a boundary particle: grad C_i's pair only
-            gi += rij * (wp / r * inv_d[j]);
+            gsum += rij * (wp / r * inv_d[j]);
+        };
+        std::size_t k = m_fluid;
+#if MAGSPH_LANE_GATHER
+        // A plane wall's pairs in AVX-512 lanes (wall_pair_lanes.hpp): a fluid row's with the
+        // wall of its first boundary neighbour, a wall particle's row's with its fluid
+        // neighbours. Each lane's force and rate are the scalar pair's to the bit, and are
+        // summed and scattered in row order; the other pairs of the row take boundary_pair
+        // in their place in that order.
+        if (wall_lanes && k < m_end) {
+          const std::size_t lane_end = fluid_i ? m : list.fluid_count(i);
+          const BodyGeometry* plane = nullptr;
+          std::int32_t plane_id = -1;
+          double d_f = 0.0;
+          Vec3 u{};
+          if (fluid_i) {
+            const std::int32_t id = surface[row[k]];
+            const BodyGeometry& b = surfaces[static_cast<std::size_t>(id)];
+            if (b.shape == BodyGeometry::Shape::Plane) {
+              const auto [sep_f, depth_f, depth_b] = morris_depths(b, s, i, row[k]);
+              plane = &b, plane_id = id, d_f = depth_f;
+              u = rigid ? b.rigid_velocity(sep_f) : b.surface_velocity(sep_f);
+            }
+          } else if (surfaces[static_cast<std::size_t>(surface[i])].shape ==
+                     BodyGeometry::Shape::Plane) {
+            plane = &surfaces[static_cast<std::size_t>(surface[i])];
+          }
+          for (; plane && k < lane_end; k += kChunk) {
+            const std::size_t len = std::min(kChunk, lane_end - k);
+            alignas(64) double tx[kChunk], ty[kChunk], tz[kChunk], tr[kChunk];
+            std::uint64_t taken = 0; // the entries whose lanes are the pair's result
+            for (std::size_t b = 0; b < len; b += detail::kGatherLanes) {
+              alignas(32) std::uint32_t padded[detail::kGatherLanes];
+              const std::uint32_t* block = detail::whole_block(row.data() + k + b, len - b, padded);
+              auto live = static_cast<__mmask8>(
+                  len - b >= detail::kGatherLanes ? 0xffu : (1u << (len - b)) - 1u);
+              detail::WallPairLanes w;
+              if (fluid_i) {
+                const __m256i ids = _mm256_i32gather_epi32(surface, detail::load_indices(block), 4);
+                live = _kand_mask8(live, _mm256_cmpeq_epi32_mask(ids, _mm256_set1_epi32(plane_id)));
+                w = detail::fluid_row_wall_lanes(wall_constants, xi, v[i], factors[i], d_f, u,
+                                                 bounded ? bounded[i] : 1.0, x, v, factors, depth,
+                                                 block, live);
+              } else {
+                w = detail::boundary_row_wall_lanes(wall_constants, *plane, xi, v[i], factors[i],
+                                                    depth[i], bounded, x, v, factors, block, live);
+              }
+              _mm512_store_pd(tx + b, w.force.x), _mm512_store_pd(ty + b, w.force.y);
+              _mm512_store_pd(tz + b, w.force.z), _mm512_store_pd(tr + b, w.rate);
+              taken |= std::uint64_t{live} << b;
+            }
+            for (std::size_t q = 0; q < len; ++q) {
+              const std::uint32_t j = row[k + q];
+              if ((taken >> q & 1u) == 0) {
+                boundary_pair(j, fi, ri, gi);
+                continue;
+              }
+              const Vec3 f{tx[q], ty[q], tz[q]};
+              fi += f;
+              out[j] -= f;
+              if (rate) {
+                if (fluid_i)
+                  ri += tr[q];
+                else
+                  rout[j] += tr[q];
+              }
+            }
+          }
+          k = std::max(k, plane ? lane_end : k);
         }
+        // A boundary row's boundary neighbours count only where they belong to another body:
+        // eight at a time, their surfaces compared with its own in one gather.
+        if (!fluid_i && m_end > list.fluid_count(i)) {
+          for (; k < list.fluid_count(i); ++k) // its fluid neighbours, where no lane took them
+            boundary_pair(row[k], fi, ri, gi);
+          const __m256i own = _mm256_set1_epi32(surface[i]);
+          for (; k + detail::kGatherLanes <= m_end; k += detail::kGatherLanes) {
+            const __m256i ids =
+                _mm256_i32gather_epi32(surface, detail::load_indices(row.data() + k), 4);
+            for (unsigned other = _mm256_cmpneq_epi32_mask(ids, own); other != 0;
+                 other &= other - 1)
+              boundary_pair(row[k + static_cast<std::size_t>(__builtin_ctz(other))], fi, ri, gi);
+          }
+        }
+#endif
+        for (; k < m_end; ++k)
+          boundary_pair(row[k], fi, ri, gi);
         out[i] += fi;
         if (grad_c && fluid_i)
           gout[i] += gi;

@@ -97,6 +97,11 @@ public:
   /// take it.
   double pressure(double d) const noexcept { return eos_.pressure(params_.mass * d); }
 
+  /// Whether compute_forces runs the pairs of fluid particles with plane walls in the
+  /// AVX-512 lanes of wall_pair_lanes.hpp, where built (the default), or all of a row's
+  /// boundary pairs in its scalar loop: the two give the same bits, which tests compare.
+  void set_wall_lanes(bool on) noexcept { wall_lanes_ = on; }
+
   const QuinticKernel& kernel() const noexcept { return kernel_; }
   const EquationOfState& eos() const noexcept { return eos_; }
   const SphFluidParams& params() const noexcept { return params_; }
@@ -129,6 +134,7 @@ private:
   QuinticKernel kernel_;
   EquationOfState eos_;
   SphFluidParams params_;
+  bool wall_lanes_ = true;
 };
 
 } // namespace magsph

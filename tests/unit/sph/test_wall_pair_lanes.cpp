@@ -1,0 +1,119 @@
+// The plane walls' pairs in AVX-512 lanes (wall_pair_lanes.hpp): the force pass with them gives
+// every acceleration and every continuity rate bit for bit as the pass that runs all boundary
+// pairs in its scalar loop, in a disordered sheared fluid between walls around a bead (rows
+// that list a wall and the bead, which take the scalar loop for the bead's pairs in row
+// order), with the literal and the rigid Morris velocity, with the no-slip bound's factors
+// and without, on one thread and two. Without AVX-512 both passes are the scalar loop.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+#include <vector>
+
+#include "magsph/neighbour/thread_scratch.hpp"
+#include "magsph/neighbour/verlet_list.hpp"
+#include "magsph/run/simulation.hpp"
+#include "support/sheared_box.hpp"
+
+namespace magsph {
+namespace {
+
+/// A disordered sheared fluid between walls 2.5 apart, a bead of radius 0.6 (2.4 dx) at the
+/// centre, 0.65 from each wall: some fluid particles list both.
+SimulationParams walls_and_a_bead(bool rigid) {
+  SimulationParams p = testing_support::disordered_box(BoxParams::Kind::Walls, 2.0, 2.0, 2.5);
+  BeadSpec b;
+  b.center = {1.0, 1.0, 1.25};
+  b.radius = 0.6;
+  p.beads.beads.push_back(b);
+  p.fluid.no_slip_rigid = rigid;
+  return p;
+}
+
+struct Pass {
+  std::vector<Vec3> a;
+  std::vector<double> rate;
+};
+
+Pass force_pass(const Simulation& sim, ParticleStore s, bool lanes, int threads, bool with_rate,
+                std::span<const double> factors) {
+  SphFluid fluid = sim.fluid();
+  fluid.set_wall_lanes(lanes);
+  const VerletList list = testing_support::fresh_list(sim, s, threads);
+  ThreadScratch scratch;
+  scratch.resize(threads, s.size());
+  fluid.compute_density(list, s, scratch);
+  Pass out;
+  if (with_rate)
+    out.rate.resize(s.size());
+  fluid.compute_forces(list, sim.surfaces(), s, scratch, nullptr, out.rate, factors);
+  out.a = s.a;
+  return out;
+}
+
+TEST(WallPairLanes, GiveTheScalarPairsForcesAndRatesToTheBit) {
+  for (const bool rigid : {true, false}) {
+    const Simulation sim(walls_and_a_bead(rigid));
+    ParticleStore s = sim.particles();
+    // Shuffled, so that half of the fluid-boundary pairs are listed in fluid rows and half in
+    // boundary rows (the lower index lists a pair).
+    std::vector<std::uint32_t> order(s.size());
+    for (std::size_t i = 0; i < order.size(); ++i)
+      order[i] = static_cast<std::uint32_t>(i);
+    std::shuffle(order.begin(), order.end(), std::mt19937_64(3));
+    s.permute(order);
+    // Velocities off the shear, and the bead's particles moving as a body would not, so that
+    // every term of the Morris velocity counts.
+    std::mt19937_64 rng(5);
+    std::normal_distribution<double> noise(0.0, 0.05);
+    for (Vec3& v : s.v)
+      v += Vec3{noise(rng), noise(rng), noise(rng)};
+    // Factors below 1 on every third fluid particle, as the bound would set them.
+    std::vector<double> factors(s.size(), 1.0);
+    for (std::size_t i = 0; i < s.size(); i += 3)
+      if (s.kind[i] == Kind::Fluid)
+        factors[i] = 0.6;
+    // The pairs the lanes take and the rows that mix a wall with the bead.
+    const VerletList list = testing_support::fresh_list(sim, s, 1);
+    std::vector<std::uint32_t> row(list.max_row());
+    std::size_t wall_pairs = 0, mixed_rows = 0, boundary_rows = 0;
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      const std::size_t m = list.decode_row(i, row.data());
+      bool wall = false, bead = false;
+      for (std::size_t k = 0; k < m; ++k) {
+        const std::uint32_t j = row[k];
+        if ((s.kind[i] == Kind::Fluid) == (s.kind[j] == Kind::Fluid))
+          continue;
+        const std::size_t b = static_cast<std::size_t>(s.surface[s.kind[i] == Kind::Fluid ? j : i]);
+        const bool plane = sim.surfaces()[b].shape == BodyGeometry::Shape::Plane;
+        wall_pairs += plane, wall |= plane, bead |= !plane;
+      }
+      mixed_rows += s.kind[i] == Kind::Fluid && wall && bead;
+      boundary_rows += s.kind[i] == Kind::Boundary && wall;
+    }
+    ASSERT_GT(boundary_rows, 100U);
+    ASSERT_GT(wall_pairs, 5000U);
+    ASSERT_GT(mixed_rows, 20U);
+    for (const int threads : {1, 2})
+      for (const bool with_rate : {false, true})
+        for (const bool bounded : {false, true}) {
+          SCOPED_TRACE(testing::Message()
+                       << "rigid " << rigid << ", " << threads << " threads, rate " << with_rate
+                       << ", bound " << bounded);
+          const std::span<const double> f =
+              bounded ? std::span<const double>(factors) : std::span<const double>();
+          const Pass lanes = force_pass(sim, s, true, threads, with_rate, f);
+          const Pass scalar = force_pass(sim, s, false, threads, with_rate, f);
+          for (std::size_t i = 0; i < s.size(); ++i) {
+            for (int k = 0; k < 3; ++k)
+              ASSERT_EQ(lanes.a[i][k], scalar.a[i][k]) << "particle " << i;
+            if (with_rate) {
+              ASSERT_EQ(lanes.rate[i], scalar.rate[i]) << "particle " << i;
+            }
+          }
+        }
+  }
+}
+
+} // namespace
+} // namespace magsph
