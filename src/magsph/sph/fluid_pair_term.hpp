@@ -115,9 +115,9 @@ struct ConcentrationPair {
   Vec3 to_i, to_j;
 };
 template <bool Exact = false>
-inline ConcentrationPair concentration_pair_term(const FluidPairConstants& c, const Vec3 d,
-                                                 const double inv_dj,
-                                                 const double inv_di) noexcept {
+[[gnu::always_inline]] inline ConcentrationPair
+concentration_pair_term(const FluidPairConstants& c, const Vec3 d, const double inv_dj,
+                        const double inv_di) noexcept {
   const Vec3 rij = c.box.min_image(d);
   const double r2 = std::max(norm2(rij), c.r2_floor);
   const double inv_r = pair_inverse_r<Exact>(r2);

@@ -45,7 +45,8 @@ struct Lanes3 {
 };
 
 /// {base[idx[k]].x}, {.y}, {.z} for k = 0..7.
-inline Lanes3 gather_lanes(const Vec3* base, const std::uint32_t* idx) noexcept {
+[[gnu::always_inline]] inline Lanes3 gather_lanes(const Vec3* base,
+                                                  const std::uint32_t* idx) noexcept {
   constexpr __mmask8 kXyz = 0x7;
   const auto load = [&](int k) { return _mm256_maskz_loadu_pd(kXyz, &base[idx[k]].x); };
   const auto pair = [&](int lo, int hi) {
@@ -62,12 +63,13 @@ inline Lanes3 gather_lanes(const Vec3* base, const std::uint32_t* idx) noexcept 
           _mm512_permutex2var_pd(t0, second, t2)};
 }
 
-inline __m256i load_indices(const std::uint32_t* idx) noexcept {
+[[gnu::always_inline]] inline __m256i load_indices(const std::uint32_t* idx) noexcept {
   return _mm256_loadu_si256(reinterpret_cast<const __m256i*>(idx));
 }
 
 /// {a - base[idx[k]]} componentwise for k = 0..7 (a block of gather_differences).
-inline Lanes3 difference_lanes(const Vec3 a, const Vec3* base, const std::uint32_t* idx) noexcept {
+[[gnu::always_inline]] inline Lanes3 difference_lanes(const Vec3 a, const Vec3* base,
+                                                      const std::uint32_t* idx) noexcept {
   const Lanes3 b = gather_lanes(base, idx);
   return {_mm512_sub_pd(_mm512_set1_pd(a.x), b.x), _mm512_sub_pd(_mm512_set1_pd(a.y), b.y),
           _mm512_sub_pd(_mm512_set1_pd(a.z), b.z)};
@@ -75,8 +77,8 @@ inline Lanes3 difference_lanes(const Vec3 a, const Vec3* base, const std::uint32
 
 /// Eight indices from \p block, or, when only \p left < 8 remain there, their copy in
 /// \p padded with the last one repeated (lanes whose results are dropped).
-inline const std::uint32_t* whole_block(const std::uint32_t* block, std::size_t left,
-                                        std::uint32_t* padded) noexcept {
+[[gnu::always_inline]] inline const std::uint32_t*
+whole_block(const std::uint32_t* block, std::size_t left, std::uint32_t* padded) noexcept {
   if (left >= kGatherLanes)
     return block;
   for (std::size_t k = 0; k < kGatherLanes; ++k)
@@ -92,7 +94,8 @@ struct PairSumLanes {
 };
 static_assert(sizeof(PairFactors) == 2 * sizeof(double) && offsetof(PairFactors, p_over_d2) == 8,
               "a PairFactors record is loaded as two packed doubles");
-inline PairSumLanes factor_lanes(const std::uint32_t* idx, const PairFactors* f) noexcept {
+[[gnu::always_inline]] inline PairSumLanes factor_lanes(const std::uint32_t* idx,
+                                                        const PairFactors* f) noexcept {
   const auto two = [&](int a, int b) {
     return _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(&f[idx[a]].inv_d2)),
                                 _mm_loadu_pd(&f[idx[b]].inv_d2), 1);
@@ -107,8 +110,10 @@ inline PairSumLanes factor_lanes(const std::uint32_t* idx, const PairFactors* f)
 
 /// The force pass's two pair sums for k = 0..7 (a block of gather_pair_sums):
 /// 1/d_i^2 + 1/d_j^2 and P_i/d_i^2 + P_j/d_j^2.
-inline PairSumLanes pair_sum_lanes(const double inv_di2, const double p_over_di2,
-                                   const std::uint32_t* idx, const PairFactors* f) noexcept {
+[[gnu::always_inline]] inline PairSumLanes pair_sum_lanes(const double inv_di2,
+                                                          const double p_over_di2,
+                                                          const std::uint32_t* idx,
+                                                          const PairFactors* f) noexcept {
   const PairSumLanes j = factor_lanes(idx, f);
   return {_mm512_add_pd(_mm512_set1_pd(inv_di2), j.sum_inv),
           _mm512_add_pd(_mm512_set1_pd(p_over_di2), j.sum_p)};

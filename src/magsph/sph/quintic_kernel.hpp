@@ -23,14 +23,14 @@ public:
   constexpr double sigma() const noexcept { return sigma_; }
 
   /// W(r) [L^-3]
-  constexpr double value(double r) const noexcept {
+  [[gnu::always_inline]] constexpr double value(double r) const noexcept {
     const double q = r * inv_h_;
     const double a = pos(3.0 - q), b = pos(2.0 - q), c = pos(1.0 - q);
     return sigma_ * (pow5(a) - 6.0 * pow5(b) + 15.0 * pow5(c));
   }
 
   /// dW/dr [L^-4] (negative inside the support).
-  constexpr double derivative(double r) const noexcept {
+  [[gnu::always_inline]] constexpr double derivative(double r) const noexcept {
     const double q = r * inv_h_;
     const double a = pos(3.0 - q), b = pos(2.0 - q), c = pos(1.0 - q);
     return -5.0 * sigma_ * inv_h_ * (pow4(a) - 6.0 * pow4(b) + 15.0 * pow4(c));

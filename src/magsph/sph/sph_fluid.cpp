@@ -509,25 +509,17 @@ void SphFluid::compute_forces(const VerletList& list, std::span<const BodyGeomet
       Vec3* gout = grad_c ? gradient->scratch->vector(t, grad_c) : nullptr;
       double* rout = rate ? scratch.scalar(t, rate) : nullptr;
       std::vector<std::uint32_t> row(list.max_row());
-      const auto [first, last] = scratch.rows(n, t, omp_get_num_threads());
-      for (std::size_t i = first; i < last; ++i) {
-        const Vec3 xi = x[i];
-        const bool fluid_i = kind[i] == Kind::Fluid;
-        const double inv_di2 = factors[i].inv_d2;
-        const std::size_t m = list.decode_row(i, row.data());
-        const std::size_t m_fluid = fluid_i ? list.fluid_count(i) : 0;
-        const GradientRow grad{inv_d, grad_c ? inv_d[i] : 0.0, gout};
-        const RowSums sums =
-            fluid_i ? Kernels::row(far_from_periodic_faces(box_, xi, list.radius(), wrapped), c, i,
-                                   {row.data(), m_fluid}, x, v, factors, out, grad, rout)
-                    : RowSums{};
-        Vec3 fi = sums.force, gi = sums.gradient;
-        double ri = sums.rate;
-        // Pairs with a boundary particle on either side: Morris no-slip, or the background
-        // pressure between two bodies. A boundary row's boundary neighbours (after its fluid
-        // ones) count only where they belong to another body; most are of the same wall or bead,
-        // skipped before any geometry, and without the background pressure none is visited.
-        const std::size_t m_end = fluid_i || between_bodies ? m : list.fluid_count(i);
+      // A row's pairs with a boundary particle on either side: Morris no-slip, or the
+      // background pressure between two bodies. A boundary row's boundary neighbours (after its
+      // fluid ones) count only where they belong to another body; most are of the same wall or
+      // bead, skipped before any geometry, and without the background pressure none is
+      // visited. Out of line, so that the fluid rows' loop stays the compact loop it was: when
+      // this code first went inline there, GCC stopped inlining the lanes' gathers into the
+      // fluid rows (the periodic bench lost 8-13%), and the lane helpers are now always_inline.
+      const auto boundary_pairs = [&](const std::size_t i, const Vec3 xi, const bool fluid_i,
+                                      const double inv_di2, const std::size_t m,
+                                      const std::size_t m_fluid, const std::size_t m_end, Vec3& fi,
+                                      double& ri, Vec3& gi) __attribute__((noinline)) {
         const auto boundary_pair = [&](const std::uint32_t j, Vec3& fsum, double& rsum, Vec3& gsum)
             __attribute__((always_inline)) {
           const bool fluid_j = kind[j] == Kind::Fluid;
@@ -660,6 +652,25 @@ void SphFluid::compute_forces(const VerletList& list, std::span<const BodyGeomet
 #endif
         for (; k < m_end; ++k)
           boundary_pair(row[k], fi, ri, gi);
+      };
+      const auto [first, last] = scratch.rows(n, t, omp_get_num_threads());
+      for (std::size_t i = first; i < last; ++i) {
+        const Vec3 xi = x[i];
+        const bool fluid_i = kind[i] == Kind::Fluid;
+        const double inv_di2 = factors[i].inv_d2;
+        const std::size_t m = list.decode_row(i, row.data());
+        const std::size_t m_fluid = fluid_i ? list.fluid_count(i) : 0;
+        const GradientRow grad{inv_d, grad_c ? inv_d[i] : 0.0, gout};
+        const RowSums sums =
+            fluid_i ? Kernels::row(far_from_periodic_faces(box_, xi, list.radius(), wrapped), c, i,
+                                   {row.data(), m_fluid}, x, v, factors, out, grad, rout)
+                    : RowSums{};
+        Vec3 fi = sums.force, gi = sums.gradient;
+        double ri = sums.rate;
+        // Pairs with a boundary particle on either side (boundary_pairs).
+        const std::size_t m_end = fluid_i || between_bodies ? m : list.fluid_count(i);
+        if (m_fluid < m_end)
+          boundary_pairs(i, xi, fluid_i, inv_di2, m, m_fluid, m_end, fi, ri, gi);
         out[i] += fi;
         if (grad_c && fluid_i)
           gout[i] += gi;

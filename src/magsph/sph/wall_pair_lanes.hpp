@@ -43,30 +43,33 @@ struct WallLaneConstants {
 };
 
 /// Box::separation of eight differences d: d - L where d > L/2, d + L where d < -L/2.
-inline __m512d branch_image(__m512d d, __m512d l, __m512d half, __m512d neg_half) noexcept {
+[[gnu::always_inline]] inline __m512d branch_image(__m512d d, __m512d l, __m512d half,
+                                                   __m512d neg_half) noexcept {
   const __mmask8 above = _mm512_cmp_pd_mask(d, half, _CMP_GT_OQ);
   const __mmask8 below = _mm512_cmp_pd_mask(d, neg_half, _CMP_LT_OQ);
   d = _mm512_mask_sub_pd(d, above, d, l);
   return _mm512_mask_add_pd(d, below, d, l);
 }
-inline Lanes3 branch_image(const WallLaneConstants& c, const Lanes3& d) noexcept {
+[[gnu::always_inline]] inline Lanes3 branch_image(const WallLaneConstants& c,
+                                                  const Lanes3& d) noexcept {
   return {branch_image(d.x, c.length[0], c.half[0], c.neg_half[0]),
           branch_image(d.y, c.length[1], c.half[1], c.neg_half[1]),
           branch_image(d.z, c.length[2], c.half[2], c.neg_half[2])};
 }
 
-inline Lanes3 broadcast3(const Vec3 a) noexcept {
+[[gnu::always_inline]] inline Lanes3 broadcast3(const Vec3 a) noexcept {
   return {_mm512_set1_pd(a.x), _mm512_set1_pd(a.y), _mm512_set1_pd(a.z)};
 }
-inline Lanes3 sub3(const Lanes3& a, const Lanes3& b) noexcept {
+[[gnu::always_inline]] inline Lanes3 sub3(const Lanes3& a, const Lanes3& b) noexcept {
   return {sub(a.x, b.x), sub(a.y, b.y), sub(a.z, b.z)};
 }
-inline Lanes3 add3(const Lanes3& a, const Lanes3& b) noexcept {
+[[gnu::always_inline]] inline Lanes3 add3(const Lanes3& a, const Lanes3& b) noexcept {
   return {add(a.x, b.x), add(a.y, b.y), add(a.z, b.z)};
 }
 
 /// no_slip_ratio(d_f, d_b, cap): d_b / d_f where d_f cap > d_b, else the cap.
-inline __m512d no_slip_ratio_lanes(const WallLaneConstants& c, __m512d d_f, __m512d d_b) noexcept {
+[[gnu::always_inline]] inline __m512d no_slip_ratio_lanes(const WallLaneConstants& c, __m512d d_f,
+                                                          __m512d d_b) noexcept {
   const __mmask8 below_cap = _mm512_cmp_pd_mask(mul(d_f, c.max_ratio), d_b, _CMP_GT_OQ);
   return _mm512_mask_div_pd(c.max_ratio, below_cap, d_b, d_f);
 }
@@ -74,8 +77,9 @@ inline __m512d no_slip_ratio_lanes(const WallLaneConstants& c, __m512d d_f, __m5
 /// The Morris velocity of the boundary particles as compute_forces' morris(fluid, boundary)
 /// makes it for a plane, whose rigid and surface velocities are both its velocity u:
 /// u - ratio (v_f - u), and with the rigid option v_b + that - u.
-inline Lanes3 morris_lanes(const WallLaneConstants& c, const Lanes3& u, const Lanes3& v_f,
-                           const Lanes3& v_b, __m512d ratio) noexcept {
+[[gnu::always_inline]] inline Lanes3 morris_lanes(const WallLaneConstants& c, const Lanes3& u,
+                                                  const Lanes3& v_f, const Lanes3& v_b,
+                                                  __m512d ratio) noexcept {
   const Lanes3 w = sub3(v_f, u);
   const Lanes3 nsv = {sub(u.x, mul(ratio, w.x)), sub(u.y, mul(ratio, w.y)),
                       sub(u.z, mul(ratio, w.z))};
@@ -93,9 +97,9 @@ struct WallPairLanes {
 /// relative velocity vij (Morris on the boundary side), u = v_i - v_j, the pressures' sum
 /// p_i/d_i^2 + p_j/d_j^2, the inverse squares' sum and the bound's factor of the fluid side;
 /// lanes outside \p live, beyond the cut-off or coincident give +0.
-inline WallPairLanes wall_pair_terms(const WallLaneConstants& c, const Lanes3& r, const Lanes3& vij,
-                                     const Lanes3& u, __m512d sum_p, __m512d sum_inv, __m512d bound,
-                                     __mmask8 live) noexcept {
+[[gnu::always_inline]] inline WallPairLanes
+wall_pair_terms(const WallLaneConstants& c, const Lanes3& r, const Lanes3& vij, const Lanes3& u,
+                __m512d sum_p, __m512d sum_inv, __m512d bound, __mmask8 live) noexcept {
   const __m512d r2 = dot(r, r);
   live = _kand_mask8(_kand_mask8(live, _mm512_cmp_pd_mask(r2, c.rc2, _CMP_LT_OQ)),
                      _mm512_cmp_pd_mask(r2, _mm512_setzero_pd(), _CMP_NEQ_OQ));
@@ -116,11 +120,11 @@ inline WallPairLanes wall_pair_terms(const WallLaneConstants& c, const Lanes3& r
 /// A fluid row's pairs with eight boundary particles idx[0..7] of the plane whose
 /// no-slip data for fluid particle i the row computed once: d_f, its distance outside the
 /// plane, and the plane's velocity u. bound is the bound's factor of i (1 without it).
-inline WallPairLanes fluid_row_wall_lanes(const WallLaneConstants& c, const Vec3 xi, const Vec3 vi,
-                                          const PairFactors fi, double d_f, const Vec3 u,
-                                          double bound, const Vec3* x, const Vec3* v,
-                                          const PairFactors* f, const double* depth,
-                                          const std::uint32_t* idx, __mmask8 live) noexcept {
+[[gnu::always_inline]] inline WallPairLanes
+fluid_row_wall_lanes(const WallLaneConstants& c, const Vec3 xi, const Vec3 vi, const PairFactors fi,
+                     double d_f, const Vec3 u, double bound, const Vec3* x, const Vec3* v,
+                     const PairFactors* f, const double* depth, const std::uint32_t* idx,
+                     __mmask8 live) noexcept {
   const Lanes3 vj = gather_lanes(v, idx);
   const Lanes3 vil = broadcast3(vi), ul = broadcast3(u);
   const __m512d d_b = _mm512_i32gather_pd(load_indices(idx), depth, 8);
@@ -133,11 +137,11 @@ inline WallPairLanes fluid_row_wall_lanes(const WallLaneConstants& c, const Vec3
 
 /// A row of boundary particle i of plane \p plane with eight fluid particles idx[0..7]; d_b
 /// is i's depth, bound the bound's factors of every particle (nullptr without the bound).
-inline WallPairLanes boundary_row_wall_lanes(const WallLaneConstants& c, const BodyGeometry& plane,
-                                             const Vec3 xi, const Vec3 vi, const PairFactors fi,
-                                             double d_b, const double* bound, const Vec3* x,
-                                             const Vec3* v, const PairFactors* f,
-                                             const std::uint32_t* idx, __mmask8 live) noexcept {
+[[gnu::always_inline]] inline WallPairLanes
+boundary_row_wall_lanes(const WallLaneConstants& c, const BodyGeometry& plane, const Vec3 xi,
+                        const Vec3 vi, const PairFactors fi, double d_b, const double* bound,
+                        const Vec3* x, const Vec3* v, const PairFactors* f,
+                        const std::uint32_t* idx, __mmask8 live) noexcept {
   const Lanes3 xj = gather_lanes(x, idx), vj = gather_lanes(v, idx);
   const Lanes3 vil = broadcast3(vi), ul = broadcast3(plane.velocity);
   const Lanes3 sep_f = branch_image(c, sub3(xj, broadcast3(plane.origin)));
