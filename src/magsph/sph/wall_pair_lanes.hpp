@@ -2,9 +2,9 @@
 /// \file wall_pair_lanes.hpp
 /// The force pass's pairs of a fluid particle with the boundary particles of a plane wall
 /// (eq. (1) with the Morris no-slip velocity), eight listed neighbours at a time in AVX-512
-/// registers. In a walled cell these pairs are a large share of the list (41% of the entries
-/// of `chain3_quick`), and the scalar loop of compute_forces takes several times a fluid
-/// pair's time for each (docs/PERFORMANCE.md, "The wall pairs in registers"). Every lane runs
+/// registers. In `chain3_quick` these pairs are 7.5% of the list's entries, and the scalar loop
+/// of compute_forces took several times a fluid pair's time for each (docs/PERFORMANCE.md,
+/// "The wall pairs in registers"). Every lane runs
 /// that loop's operations in the same order, without fused multiply-adds: Box::separation's
 /// branches as masks, the square root and division of 1/r, QuinticKernel::derivative, the
 /// capped ratio d_j/d_i of no_slip_ratio, the literal viscous term (no isotropic weight). A
