@@ -633,7 +633,8 @@ void SphFluid::compute_forces(const VerletList& list, std::span<const BodyGeomet
               }
             }
           }
-          k = std::max(k, plane ? lane_end : k);
+          if (plane) // the chunks step past lane_end
+            k = lane_end;
         }
         // A boundary row's boundary neighbours count only where they belong to another body:
         // eight at a time, their surfaces compared with its own in one gather.

@@ -1,9 +1,10 @@
 // The plane walls' pairs in AVX-512 lanes (wall_pair_lanes.hpp): the force pass with them gives
 // every acceleration and every continuity rate bit for bit as the pass that runs all boundary
-// pairs in its scalar loop, in a disordered sheared fluid between walls around a bead (rows
-// that list a wall and the bead, which take the scalar loop for the bead's pairs in row
-// order), with the literal and the rigid Morris velocity, with the no-slip bound's factors
-// and without, on one thread and two. Without AVX-512 both passes are the scalar loop.
+// pairs in its scalar loop, in a disordered sheared fluid between walls with a bead near one
+// (rows of fluid that list a wall and the bead, which take the scalar loop for the bead's pairs
+// in row order, and rows of wall particles that list the bead's after their fluid ones), with the
+// literal and the rigid Morris velocity, with the no-slip bound's factors and without, on one
+// thread and two. Without AVX-512 both passes are the scalar loop.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -18,12 +19,13 @@
 namespace magsph {
 namespace {
 
-/// A disordered sheared fluid between walls 2.5 apart, a bead of radius 0.6 (2.4 dx) at the
-/// centre, 0.65 from each wall: some fluid particles list both.
+/// A disordered sheared fluid between walls 2.5 apart and a bead of radius 0.6 (2.4 dx) whose
+/// surface lies 0.3 (1.2 dx) above the lower wall: fluid particles list both, and wall
+/// particles list the bead's (the background pressure's pairs, after a wall row's fluid ones).
 SimulationParams walls_and_a_bead(bool rigid) {
   SimulationParams p = testing_support::disordered_box(BoxParams::Kind::Walls, 2.0, 2.0, 2.5);
   BeadSpec b;
-  b.center = {1.0, 1.0, 1.25};
+  b.center = {1.0, 1.0, 0.9};
   b.radius = 0.6;
   p.beads.beads.push_back(b);
   p.fluid.no_slip_rigid = rigid;
@@ -76,12 +78,14 @@ TEST(WallPairLanes, GiveTheScalarPairsForcesAndRatesToTheBit) {
     // The pairs the lanes take and the rows that mix a wall with the bead.
     const VerletList list = testing_support::fresh_list(sim, s, 1);
     std::vector<std::uint32_t> row(list.max_row());
-    std::size_t wall_pairs = 0, mixed_rows = 0, boundary_rows = 0;
+    std::size_t wall_pairs = 0, mixed_rows = 0, boundary_rows = 0, wall_bead_rows = 0;
     for (std::size_t i = 0; i < s.size(); ++i) {
       const std::size_t m = list.decode_row(i, row.data());
-      bool wall = false, bead = false;
+      bool wall = false, bead = false, other_body = false;
       for (std::size_t k = 0; k < m; ++k) {
         const std::uint32_t j = row[k];
+        other_body |= s.kind[i] == Kind::Boundary && s.kind[j] == Kind::Boundary &&
+                      s.surface[i] != s.surface[j] && norm(s.x[i] - s.x[j]) < sim.derived().r_cut;
         if ((s.kind[i] == Kind::Fluid) == (s.kind[j] == Kind::Fluid))
           continue;
         const std::size_t b = static_cast<std::size_t>(s.surface[s.kind[i] == Kind::Fluid ? j : i]);
@@ -90,8 +94,10 @@ TEST(WallPairLanes, GiveTheScalarPairsForcesAndRatesToTheBit) {
       }
       mixed_rows += s.kind[i] == Kind::Fluid && wall && bead;
       boundary_rows += s.kind[i] == Kind::Boundary && wall;
+      wall_bead_rows += s.kind[i] == Kind::Boundary && wall && other_body;
     }
     ASSERT_GT(boundary_rows, 100U);
+    ASSERT_GT(wall_bead_rows, 5U);
     ASSERT_GT(wall_pairs, 5000U);
     ASSERT_GT(mixed_rows, 20U);
     for (const int threads : {1, 2})
