@@ -517,7 +517,7 @@ void SphFluid::compute_forces(const VerletList& list, std::span<const BodyGeomet
       // this code first went inline there, GCC stopped inlining the lanes' gathers into the
       // fluid rows (the periodic bench lost 8-13%), and the lane helpers are now always_inline.
       const auto boundary_pairs = [&](const std::size_t i, const Vec3 xi, const bool fluid_i,
-                                      const double inv_di2, const std::size_t m,
+                                      const double inv_di2, [[maybe_unused]] const std::size_t m,
                                       const std::size_t m_fluid, const std::size_t m_end, Vec3& fi,
                                       double& ri, Vec3& gi) __attribute__((noinline)) {
         const auto boundary_pair = [&](const std::uint32_t j, Vec3& fsum, double& rsum, Vec3& gsum)
