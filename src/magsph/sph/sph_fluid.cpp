@@ -372,27 +372,28 @@ void SphFluid::compute_boundary_density(const VerletList& list, ParticleStore& s
         continue;
       const std::size_t m = list.decode_row(i, row.data());
       double di = 0.0;
+      std::size_t k = begin;
 #if MAGSPH_LANE_GATHER
       // The W of eight pairs at a time in registers (density_lanes, bit for bit the loop's
       // below), summed and scattered in row order.
-      for (std::size_t k0 = begin; k0 < m; k0 += kChunk) {
-        const std::size_t len = std::min(kChunk, m - k0);
+      for (; wall_lanes_ && k < m; k += kChunk) {
+        const std::size_t len = std::min(kChunk, m - k);
         alignas(64) double w[kChunk];
         for (std::size_t b = 0; b < len; b += detail::kGatherLanes) {
           alignas(32) std::uint32_t padded[detail::kGatherLanes];
-          const std::uint32_t* block = detail::whole_block(row.data() + k0 + b, len - b, padded);
+          const std::uint32_t* block = detail::whole_block(row.data() + k + b, len - b, padded);
           _mm512_store_pd(w + b, detail::density_lanes<true>(lanes, x[i], x, block));
         }
         for (std::size_t q = 0; q < len; ++q) {
-          const std::uint32_t j = row[k0 + q];
+          const std::uint32_t j = row[k + q];
           if (!fluid_i)
             di += w[q];
           if (kind[j] == Kind::Boundary)
             out[j] += w[q];
         }
       }
-#else
-      for (std::size_t k = begin; k < m; ++k) {
+#endif
+      for (; k < m; ++k) {
         const std::uint32_t j = row[k];
         const double w = kernel_.value(std::sqrt(norm2(box_.min_image(x[i] - x[j]))));
         if (!fluid_i)
@@ -400,7 +401,6 @@ void SphFluid::compute_boundary_density(const VerletList& list, ParticleStore& s
         if (kind[j] == Kind::Boundary)
           out[j] += w;
       }
-#endif
       out[i] += di;
     }
 #pragma omp barrier

@@ -97,9 +97,10 @@ public:
   /// take it.
   double pressure(double d) const noexcept { return eos_.pressure(params_.mass * d); }
 
-  /// Whether compute_forces runs the pairs of fluid particles with plane walls in the
-  /// AVX-512 lanes of wall_pair_lanes.hpp, where built (the default), or all of a row's
-  /// boundary pairs in its scalar loop: the two give the same bits, which tests compare.
+  /// Whether the boundary pairs take AVX-512 lanes where built (the default): in compute_forces
+  /// the pairs of fluid particles with plane walls (wall_pair_lanes.hpp), in
+  /// compute_boundary_density every pair's W (density_lanes); or the scalar loops. The two give
+  /// the same bits, which tests compare.
   void set_wall_lanes(bool on) noexcept { wall_lanes_ = on; }
 
   const QuinticKernel& kernel() const noexcept { return kernel_; }

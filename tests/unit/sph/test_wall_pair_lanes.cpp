@@ -1,4 +1,6 @@
-// The plane walls' pairs in AVX-512 lanes (wall_pair_lanes.hpp): the force pass with them gives
+// The boundary pairs in AVX-512 lanes: the boundary density pass with density_lanes gives every
+// boundary particle's density bit for bit as its scalar loop; and the plane walls' pairs
+// (wall_pair_lanes.hpp): the force pass with them gives
 // every acceleration and every continuity rate bit for bit as the pass that runs all boundary
 // pairs in its scalar loop, in a disordered sheared fluid between walls with a bead near one
 // (rows of fluid that list a wall and the bead, which take the scalar loop for the bead's pairs
@@ -51,6 +53,33 @@ Pass force_pass(const Simulation& sim, ParticleStore s, bool lanes, int threads,
   fluid.compute_forces(list, sim.surfaces(), s, scratch, nullptr, out.rate, factors);
   out.a = s.a;
   return out;
+}
+
+TEST(WallPairLanes, GiveTheBoundaryDensityOfTheScalarLoopToTheBit) {
+  const Simulation sim(walls_and_a_bead(true));
+  for (const int threads : {1, 2}) {
+    std::vector<double> d[2];
+    for (const bool lanes : {false, true}) {
+      SphFluid fluid = sim.fluid();
+      fluid.set_wall_lanes(lanes);
+      ParticleStore s = sim.particles();
+      const VerletList list = testing_support::fresh_list(sim, s, threads);
+      ThreadScratch scratch;
+      scratch.resize(threads, s.size());
+      fluid.compute_boundary_density(list, s, scratch);
+      d[lanes] = s.d;
+    }
+    std::size_t walls = 0, beads = 0;
+    for (std::size_t i = 0; i < d[0].size(); ++i) {
+      ASSERT_EQ(d[1][i], d[0][i]) << threads << " threads, particle " << i;
+      if (sim.particles().kind[i] == Kind::Boundary) {
+        const auto b = static_cast<std::size_t>(sim.particles().surface[i]);
+        (sim.surfaces()[b].shape == BodyGeometry::Shape::Plane ? walls : beads) += 1;
+      }
+    }
+    EXPECT_GT(walls, 500U);
+    EXPECT_GT(beads, 50U);
+  }
 }
 
 TEST(WallPairLanes, GiveTheScalarPairsForcesAndRatesToTheBit) {
