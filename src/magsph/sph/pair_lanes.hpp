@@ -79,32 +79,35 @@ inline __m512d dot(const Lanes3& a, const Lanes3& b) noexcept {
   return add(add(mul(a.x, b.x), mul(a.y, b.y)), mul(a.z, b.z));
 }
 
-/// dW/dr of the eight pairs (QuinticKernel::derivative): the clamps max(t, 0) as max
-/// instructions, pow4(t) = (t t)(t t).
-inline __m512d kernel_derivative(const PairLaneConstants& c, __m512d r) noexcept {
+/// The quintic kernel's three clamped terms max(3 - q, 0), max(2 - q, 0), max(1 - q, 0) at
+/// q = r/h (QuinticKernel's pos), as max instructions.
+struct KernelClampLanes {
+  __m512d a, b, e;
+};
+inline KernelClampLanes kernel_clamps(const PairLaneConstants& c, __m512d r) noexcept {
   const __m512d q = mul(r, c.inv_h), zero = _mm512_setzero_pd();
+  return {_mm512_max_pd(sub(broadcast(3.0), q), zero), _mm512_max_pd(sub(broadcast(2.0), q), zero),
+          _mm512_max_pd(sub(broadcast(1.0), q), zero)};
+}
+
+/// dW/dr of the eight pairs (QuinticKernel::derivative): pow4(t) = (t t)(t t).
+inline __m512d kernel_derivative(const PairLaneConstants& c, __m512d r) noexcept {
   const auto pow4 = [](__m512d t) {
     const __m512d t2 = mul(t, t);
     return mul(t2, t2);
   };
-  const __m512d a = _mm512_max_pd(sub(broadcast(3.0), q), zero);
-  const __m512d b = _mm512_max_pd(sub(broadcast(2.0), q), zero);
-  const __m512d e = _mm512_max_pd(sub(broadcast(1.0), q), zero);
+  const auto [a, b, e] = kernel_clamps(c, r);
   return mul(c.derivative_factor,
              add(sub(pow4(a), mul(broadcast(6.0), pow4(b))), mul(broadcast(15.0), pow4(e))));
 }
 
-/// W(r) of the eight pairs (QuinticKernel::value): the clamps as in kernel_derivative,
-/// pow5(t) = ((t t)(t t)) t.
+/// W(r) of the eight pairs (QuinticKernel::value): pow5(t) = ((t t)(t t)) t.
 inline __m512d kernel_value(const PairLaneConstants& c, __m512d r) noexcept {
-  const __m512d q = mul(r, c.inv_h), zero = _mm512_setzero_pd();
   const auto pow5 = [](__m512d t) {
     const __m512d t2 = mul(t, t);
     return mul(mul(t2, t2), t);
   };
-  const __m512d a = _mm512_max_pd(sub(broadcast(3.0), q), zero);
-  const __m512d b = _mm512_max_pd(sub(broadcast(2.0), q), zero);
-  const __m512d e = _mm512_max_pd(sub(broadcast(1.0), q), zero);
+  const auto [a, b, e] = kernel_clamps(c, r);
   return mul(c.sigma,
              add(sub(pow5(a), mul(broadcast(6.0), pow5(b))), mul(broadcast(15.0), pow5(e))));
 }

@@ -76,25 +76,33 @@ double density_row(const Box box, const QuinticKernel kernel, const Vec3 xi,
 }
 
 #if MAGSPH_LANE_GATHER
-/// density_row with each block of eight pairs in AVX-512 registers (density_lanes, bit for bit
-/// the portable loop's W), the last one padded with copies of its last pair; the W are summed
-/// and scattered in row order as there.
+/// W of i and its listed neighbours idx[0..len) into w (len <= kChunk), eight pairs at a time
+/// in AVX-512 registers (density_lanes, bit for bit the portable loop's W), the last block
+/// padded with copies of its last pair.
+template <bool Wrap>
+[[gnu::always_inline]] inline void
+density_chunk_lanes(const detail::PairLaneConstants& lanes, const Vec3 xi, const std::uint32_t* idx,
+                    std::size_t len, const Vec3* __restrict x, double* __restrict w) {
+  using namespace detail;
+  for (std::size_t b = 0; b < len; b += kGatherLanes) {
+    alignas(32) std::uint32_t padded[kGatherLanes];
+    _mm512_store_pd(w + b,
+                    density_lanes<Wrap>(lanes, xi, x, whole_block(idx + b, len - b, padded)));
+  }
+}
+
+/// density_row with its W from density_chunk_lanes, summed and scattered in row order as there.
 template <bool Wrap>
 double density_row_lanes(const detail::PairLaneConstants& lanes, const Vec3 xi,
                          std::span<const std::uint32_t> row, const Vec3* __restrict x,
                          double* __restrict out) {
-  using namespace detail;
   const std::uint32_t* idx = row.data();
   const std::size_t m = row.size();
   double di = 0.0;
   for (std::size_t k0 = 0; k0 < m; k0 += kChunk) {
     const std::size_t len = std::min(kChunk, m - k0);
     alignas(64) double w[kChunk];
-    for (std::size_t b = 0; b < len; b += kGatherLanes) {
-      alignas(32) std::uint32_t padded[kGatherLanes];
-      const std::uint32_t* block = whole_block(idx + k0 + b, len - b, padded);
-      _mm512_store_pd(w + b, density_lanes<Wrap>(lanes, xi, x, block));
-    }
+    density_chunk_lanes<Wrap>(lanes, xi, idx + k0, len, x, w);
     for (std::size_t k = 0; k < len; ++k) {
       di += w[k];
       out[idx[k0 + k]] += w[k];
@@ -379,11 +387,7 @@ void SphFluid::compute_boundary_density(const VerletList& list, ParticleStore& s
       for (; wall_lanes_ && k < m; k += kChunk) {
         const std::size_t len = std::min(kChunk, m - k);
         alignas(64) double w[kChunk];
-        for (std::size_t b = 0; b < len; b += detail::kGatherLanes) {
-          alignas(32) std::uint32_t padded[detail::kGatherLanes];
-          const std::uint32_t* block = detail::whole_block(row.data() + k + b, len - b, padded);
-          _mm512_store_pd(w + b, detail::density_lanes<true>(lanes, x[i], x, block));
-        }
+        density_chunk_lanes<true>(lanes, x[i], row.data() + k, len, x, w);
         for (std::size_t q = 0; q < len; ++q) {
           const std::uint32_t j = row[k + q];
           if (!fluid_i)
