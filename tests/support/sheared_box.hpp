@@ -1,7 +1,7 @@
 #pragma once
 // Test support: a small disordered fluid, periodic or between walls sliding at -+U with the
-// fluid started in their shear, for pass-level tests that need every kind of pair, and the
-// neighbour list those tests run the passes on.
+// fluid started in their shear (and between walls with a bead), for pass-level tests that need
+// every kind of pair, and the neighbour list those tests run the passes on.
 #include "magsph/core/params.hpp"
 #include "magsph/core/particle_store.hpp"
 #include "magsph/neighbour/verlet_list.hpp"
@@ -23,6 +23,17 @@ inline SimulationParams disordered_box(BoxParams::Kind kind, double lx, double l
     p.flow.initial = FlowParams::Initial::Shear;
   }
   p.threads = 1;
+  return p;
+}
+
+/// disordered_box between walls, 2 x 2 x 2.5, with a bead of radius 0.6 (2.4 dx) centred at
+/// (1, 1, \p centre_z).
+inline SimulationParams walls_and_a_bead(double centre_z) {
+  SimulationParams p = disordered_box(BoxParams::Kind::Walls, 2.0, 2.0, 2.5);
+  BeadSpec b;
+  b.center = {1.0, 1.0, centre_z};
+  b.radius = 0.6;
+  p.beads.beads.push_back(b);
   return p;
 }
 

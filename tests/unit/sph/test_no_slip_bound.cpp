@@ -88,12 +88,7 @@ void expect_momentum_kept(const std::vector<Vec3>& a) {
 
 /// A disordered sheared fluid between walls, with a bead of radius 0.6 (2.4 dx) at the centre.
 SimulationParams walls_and_a_bead() {
-  SimulationParams p = testing_support::disordered_box(BoxParams::Kind::Walls, 2.0, 2.0, 2.5);
-  BeadSpec b;
-  b.center = {1.0, 1.0, 1.25};
-  b.radius = 0.6;
-  p.beads.beads.push_back(b);
-  return p;
+  return testing_support::walls_and_a_bead(1.25);
 }
 
 TEST(NoSlipBound, BoundsNoParticleOfADisorderedFluidBetweenWallsAroundABead) {

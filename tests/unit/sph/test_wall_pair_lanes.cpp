@@ -25,11 +25,7 @@ namespace {
 /// surface lies 0.3 (1.2 dx) above the lower wall: fluid particles list both, and wall
 /// particles list the bead's (the background pressure's pairs, after a wall row's fluid ones).
 SimulationParams walls_and_a_bead(bool rigid) {
-  SimulationParams p = testing_support::disordered_box(BoxParams::Kind::Walls, 2.0, 2.0, 2.5);
-  BeadSpec b;
-  b.center = {1.0, 1.0, 0.9};
-  b.radius = 0.6;
-  p.beads.beads.push_back(b);
+  SimulationParams p = testing_support::walls_and_a_bead(0.9);
   p.fluid.no_slip_rigid = rigid;
   return p;
 }
