@@ -50,7 +50,7 @@ inline bool wrapped_into(const Box& box, const Vec3& p) noexcept {
 /// into [0, L) (\p wrapped). Then for every listed j the plain difference x_i - x_j is its
 /// minimum image to the bit, or both lie beyond the cut-off (where W and W' are exactly zero),
 /// so such a row may skip the minimum image without changing a bit of the pass (the force
-/// pass's lanes, pair_lanes.hpp, and the density rows in sph_fluid.cpp).
+/// pass's lanes, pair_lanes.hpp, and the density rows in fluid_rows.hpp).
 inline bool far_from_periodic_faces(const Box& box, const Vec3 xi, double margin,
                                     bool wrapped) noexcept {
   if (!wrapped)

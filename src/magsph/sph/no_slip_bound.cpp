@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "magsph/sph/boundary_pairs.hpp"
 #include "magsph/sph/cubic_harmonic.hpp"
 #include "magsph/sph/sph_fluid.hpp"
 
@@ -149,8 +150,8 @@ std::size_t SphFluid::no_slip_bound(const VerletList& list, std::span<const Body
       const double r2 = norm2(rij);
       if (r2 >= rc2 || r2 == 0.0)
         return;
-      const auto [sep_f, d_f, d_b] =
-          morris_depths(surfaces[static_cast<std::size_t>(surface[boundary])], s, fluid, boundary);
+      const auto [sep_f, d_f, d_b] = morris_depths(
+          box_, surfaces[static_cast<std::size_t>(surface[boundary])], s, fluid, boundary);
       const double r = std::sqrt(r2);
       const double weight =
           isotropy != 0.0 ? 1.0 + isotropy * cubic_harmonic(rij.x, rij.y, rij.z, 1.0 / r2) : 1.0;

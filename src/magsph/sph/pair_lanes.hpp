@@ -113,7 +113,7 @@ inline __m512d kernel_value(const PairLaneConstants& c, __m512d r) noexcept {
 }
 
 /// The density pass's W(r_ij) of i and each of its eight neighbours idx[0..7], r the square
-/// root of r^2 as density_row (sph_fluid.cpp) takes it: its portable loop's operations in the
+/// root of r^2 as density_row (fluid_rows.hpp) takes it: its portable loop's operations in the
 /// same order, so every lane is that loop's value to the bit.
 template <bool Wrap = true>
 inline __m512d density_lanes(const PairLaneConstants& c, const Vec3 xi, const Vec3* x,

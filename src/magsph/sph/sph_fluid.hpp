@@ -120,17 +120,6 @@ private:
   /// 1/d^2 and P/d^2 of every particle from its d (inside a parallel region).
   void pressures(ParticleStore& s) const;
 
-  /// What the Morris velocity of boundary particle \p boundary seen by fluid particle
-  /// \p fluid is made of: the fluid particle's separation from the body's origin, its distance
-  /// outside the surface d_i and the boundary particle's depth behind the tangent plane at the
-  /// surface point nearest it d_j (docs/MODEL.md, "Curved surfaces").
-  struct MorrisDepths {
-    Vec3 sep_fluid;
-    double d_fluid, d_boundary;
-  };
-  MorrisDepths morris_depths(const BodyGeometry& body, const ParticleStore& s, std::size_t fluid,
-                             std::size_t boundary) const noexcept;
-
   Box box_;
   QuinticKernel kernel_;
   EquationOfState eos_;

@@ -1,10 +1,10 @@
 // Rows far from the periodic faces skip the minimum image (far_from_periodic_faces in
-// sph_fluid.cpp): farther than the list radius from each. The passes with the usual skin, where
-// the middle rows do, equal to the bit the passes with a skin so wide that the list radius is
+// fluid_pair_term.hpp): farther than the list radius from each. The passes with the usual skin,
+// where the middle rows do, equal to the bit the passes with a skin so wide that the list radius is
 // half the box, where no row may (the skin's extra pairs add exact zeros, in row order). And a
 // position that is not wrapped into the box makes every row keep the minimum image. Density,
-// forces, the continuity rate and the concentration gradient; periodic and between walls; 1 and
-// 2 threads.
+// forces, the continuity rate and the concentration gradient; periodic and between walls; 1 and 2
+// threads.
 #include <gtest/gtest.h>
 
 #include <cmath>
