@@ -135,9 +135,9 @@ void BoundaryPairs::row(const std::size_t i, const std::span<const std::uint32_t
         plane = &b, plane_id = id, d_f = depth_f;
         u = options_.rigid ? b.rigid_velocity(sep_f) : b.surface_velocity(sep_f);
       }
-    } else if (surfaces_[static_cast<std::size_t>(surface[i])].shape ==
-               BodyGeometry::Shape::Plane) {
-      plane = &surfaces_[static_cast<std::size_t>(surface[i])];
+    } else if (const BodyGeometry& own = surfaces_[static_cast<std::size_t>(surface[i])];
+               own.shape == BodyGeometry::Shape::Plane) {
+      plane = &own;
     }
     for (; plane && k < lane_end; k += kChunk) {
       const std::size_t len = std::min(kChunk, lane_end - k);

@@ -211,7 +211,6 @@ fluid_row_lanes(const FluidPairConstants c, std::size_t i, std::span<const std::
                 const Vec3* __restrict x, const Vec3* __restrict v, const PairFactors* __restrict f,
                 Vec3* __restrict out, const GradientRow grad, double* __restrict rate_out) {
   static_assert(!(Gradient && Rate), "shifting and continuity exclude each other");
-  using namespace detail;
   const Vec3 xi = x[i], vi = v[i];
   const double inv_di2 = f[i].inv_d2;
   const double pi = f[i].p_over_d2;

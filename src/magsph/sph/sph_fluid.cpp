@@ -190,8 +190,6 @@ void SphFluid::compute_forces(const VerletList& list, std::span<const BodyGeomet
   const double rc2 = kernel_.cutoff() * kernel_.cutoff();
   const double visc = (kDimensions + 2.0) * params_.eta0;
   const double inv_m = 1.0 / params_.mass;
-  const double max_ratio = params_.no_slip_max_ratio;
-  const bool rigid = params_.no_slip_rigid;
   // Background pressure between bodies: where two bodies come within the cut-off, each one's
   // boundary particles take the place of fluid that would push the other at p(rho0).
   const double p_background = params_.body_background_pressure;
@@ -230,9 +228,10 @@ void SphFluid::compute_forces(const VerletList& list, std::span<const BodyGeomet
   // The pairs with a boundary particle on either side: Morris no-slip, or the background
   // pressure between two bodies (boundary_pairs.hpp). The plane walls' pairs take AVX-512
   // lanes with the literal viscous term and without grad C.
-  const detail::BoundaryPairs boundary_pairs(
-      c, surfaces, s, list,
-      {max_ratio, rigid, p_background, wall_lanes_ && isotropy == 0.0 && !grad_c});
+  const detail::BoundaryPairs boundary_pairs(c, surfaces, s, list,
+                                             {params_.no_slip_max_ratio, params_.no_slip_rigid,
+                                              p_background,
+                                              wall_lanes_ && isotropy == 0.0 && !grad_c});
 
   // The rows, with the fluid pairs' kernel a type: its Plain and Wrapped row functions are
   // inlined into the loop (RowKernels).

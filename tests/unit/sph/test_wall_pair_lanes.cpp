@@ -1,12 +1,12 @@
 // The boundary pairs in AVX-512 lanes: the boundary density pass with density_lanes gives every
 // boundary particle's density bit for bit as its scalar loop; and the plane walls' pairs
-// (wall_pair_lanes.hpp): the force pass with them gives
-// every acceleration and every continuity rate bit for bit as the pass that runs all boundary
-// pairs in its scalar loop, in a disordered sheared fluid between walls with a bead near one
-// (rows of fluid that list a wall and the bead, which take the scalar loop for the bead's pairs
-// in row order, and rows of wall particles that list the bead's after their fluid ones), with the
-// literal and the rigid Morris velocity, with the no-slip bound's factors and without, on one
-// thread and two. Without AVX-512 both passes are the scalar loop.
+// (wall_pair_lanes.hpp): the force pass with them gives every acceleration and every continuity
+// rate bit for bit as the pass that runs all boundary pairs in its scalar loop, in a disordered
+// sheared fluid between walls with a bead near one (rows of fluid that list a wall and the bead,
+// which take the scalar loop for the bead's pairs in row order, and rows of wall particles that
+// list the bead's after their fluid ones), with the literal and the rigid Morris velocity, with the
+// no-slip bound's factors and without, on one thread and two. Without AVX-512 both passes are the
+// scalar loop.
 #include <gtest/gtest.h>
 
 #include <algorithm>
