@@ -8,7 +8,9 @@ key of the runs' config.resolved.toml, or one computed from each run's config: p
 volume fraction sum 4/3 pi a^3 / (Lx Ly Lz), Fig. 13), mason (Mn = 6 pi eta0 a^2 gamma_dot /
 F0, Fig. 11), chains (number of chains, Fig. 16).
 --realisations combines the rows of one x (and one --by group) into the mean and the sample
-standard deviation of their eta/eta0 (Table II, Fig. 16). --martin-anderson fits the Mason-number
+standard deviation of their eta/eta0 (Table II, Fig. 16), and prints the mean's standard error
+(sigma/sqrt N) beside it; --error-of-mean draws that error instead of sigma, the bar to read a
+difference between two pooled means by. --martin-anderson fits the Mason-number
 line eta/eta0 - 1 = c / Mn of Martin & Anderson; --phi draws the paper's eta/eta0 = 1 + Mn*/Mn,
 Mn* = (1/5)(3/2)^(5/2) phi (Fig. 11; --phi auto: the runs' mean phi). Rows of runs that have
 not completed (their means are those of what they have written so far) are left out unless
@@ -240,6 +242,9 @@ def main():
     ap.add_argument("--log", action="store_true", help="log-log axes")
     ap.add_argument("--realisations", action="store_true",
                     help="mean and sample standard deviation over the rows of one x")
+    ap.add_argument("--error-of-mean", action="store_true",
+                    help="with --realisations, draw the mean's standard error sigma/sqrt(N) "
+                    "(default: sigma)")
     ap.add_argument("--martin-anderson", action="store_true", help="fit eta/eta0 - 1 = c / x")
     ap.add_argument("--phi", help="draw eta/eta0 = 1 + Mn*/x with Mn* = (1/5)(3/2)^(5/2) PHI "
                     "('auto': the runs' mean phi)")
@@ -252,6 +257,8 @@ def main():
                     "sweep.png in the first SWEEP_DIR")
     args = ap.parse_args()
 
+    if args.error_of_mean and not args.realisations:
+        fail("--error-of-mean: needs --realisations (a single run's error is its own)")
     if args.phi and args.phi != "auto" and not number(args.phi) > 0:
         fail(f"--phi {args.phi}: needs a positive volume fraction or 'auto'")
     rows, left_out = [], 0
@@ -277,7 +284,7 @@ def main():
     by = args.by if groups != [None] else ""
     w = max(10, len(by))
     if args.realisations:
-        print(f"{args.x:>24} {by:>{w}} {'N':>3} {'eta/eta0':>9} {'sigma_eta':>9} broken"
+        print(f"{args.x:>24} {by:>{w}} {'N':>3} {'eta/eta0':>9} {'sigma_eta':>9} {'error':>7} broken"
               + (" unfinished" if args.unfinished else ""))
     else:
         print(f"{args.x:>24} {by:>{w}} {'eta/eta0':>9} {'error':>7} broken"
@@ -289,10 +296,13 @@ def main():
             table = realisations([(p[0], p[1], p[3], p[4]) for p in pts])
             for x, mean, std, n, nb, nu in table:
                 sd = f"{std:.4f}" if n > 1 else "-"
-                print(f"{x:>24.6g} {g or '':>{w}} {n:>3} {mean:>9.4f} {sd:>9} {nb:>6}"
+                se = f"{std / math.sqrt(n):.4f}" if n > 1 else "-"
+                print(f"{x:>24.6g} {g or '':>{w}} {n:>3} {mean:>9.4f} {sd:>9} {se:>7} {nb:>6}"
                       + (f" {nu:>10}" if args.unfinished else ""))
             x, y = [t[0] for t in table], [t[1] for t in table]
-            e, broken = [t[2] if t[3] > 1 else 0.0 for t in table], [t[4] > 0 for t in table]
+            scale = (lambda n: 1 / math.sqrt(n)) if args.error_of_mean else (lambda n: 1.0)
+            e = [t[2] * scale(t[3]) if t[3] > 1 else 0.0 for t in table]
+            broken = [t[4] > 0 for t in table]
             unfinished = [t[5] > 0 for t in table]
         else:
             for p in pts:

@@ -50,6 +50,13 @@ def run(*args):
     return out.stdout
 
 
+def run_failing(*args):
+    """A script run expected to fail: its exit status and stderr."""
+    out = subprocess.run([sys.executable, os.path.join(SCRIPTS, args[0]), *args[1:]],
+                         capture_output=True, text=True)
+    return out.returncode, out.stderr
+
+
 def check(condition, what):
     print(("ok   " if condition else "FAIL ") + what)
     if not condition:
@@ -268,6 +275,13 @@ def checks(tmp):
     std = math.sqrt(2 * 0.02 ** 2)  # sample standard deviation of {m - 0.02, m + 0.02}
     check("0.8200" in out and "0.9200" in out and f"{std:.4f}" in out,
           f"realisations: means 0.82 and 0.92, std {std:.4f}")
+    check(f"{std / math.sqrt(2):.4f}" in out, f"realisations: error of the mean {std / 2 ** 0.5:.4f}")
+    out = run("plot_sweep.py", sweep, "--x", "chains", "--realisations", "--error-of-mean",
+              "--by", "none", "--output", os.path.join(tmp, "c.png"))
+    check("0.8200" in out, "--error-of-mean draws the same means")
+    code, err = run_failing("plot_sweep.py", sweep, "--error-of-mean", "--output",
+                            os.path.join(tmp, "c.png"))
+    check(code != 0 and "needs --realisations" in err, "--error-of-mean alone is refused")
 
     law = os.path.join(tmp, "law")
     os.makedirs(law)
