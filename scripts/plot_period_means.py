@@ -13,8 +13,13 @@ period by period, and the slope over the walls' shear rate (flow.shear_rate) is 
 "clear-fluid shear rate"; where the viscous part was written, so is the viscous part divided by
 that ratio, "viscous part per unit local rate".
 
+With --chain-height, the period means of the chains' centre height above the cell's mid-plane,
+cz - Lz/2 (chains.csv, averaged over the chains), are a further panel, "chain height above the
+mid-plane": where a chain settles across the gap, one of the things that tells two realisations
+of a run apart.
+
   /usr/bin/python3 scripts/plot_period_means.py RUN_DIR [RUN_DIR ...] --labels 1 2 \\
-      --output period_means.png --print --fit-z 2.5 12.8 17.2 27.5"""
+      --output period_means.png --print --fit-z 2.5 12.8 17.2 27.5 --chain-height"""
 import argparse
 import math
 import os
@@ -72,9 +77,21 @@ def clear_fluid_rate(run_dir, period, ranges):
     return [line_slope(z, [m[k] for m in means]) / shear for k in range(len(means[0]))]
 
 
-def run_means(run_dir, fit_z=None):
+def chain_height(run_dir, period):
+    """Per whole period: the mean of cz - Lz/2 over chains.csv's rows (every chain, every
+    sample) in it."""
+    path = os.path.join(run_dir, "chains.csv")
+    if not os.path.exists(path):
+        fail(f"{run_dir}: --chain-height needs chains.csv (a run with chains)")
+    t, cz = columns(read_table(path), path, "time", "cz")
+    mid = 0.5 * float(config_value(read_config(run_dir), "box.lz", run_dir))
+    return period_means(t, [z - mid for z in cz], period)
+
+
+def run_means(run_dir, fit_z=None, height=False):
     """{quantity: period means} of one run: eta/eta0 always, the stress parts when written,
-    and with fit_z the clear fluid's shear rate (and the viscous part per unit of it)."""
+    with fit_z the clear fluid's shear rate (and the viscous part per unit of it), and with
+    height the chains' height above the mid-plane."""
     period = field_period(run_dir)
     path = os.path.join(run_dir, "series.csv")
     t, eta = columns(read_table(path), path, "time", "eta_over_eta0")
@@ -92,6 +109,8 @@ def run_means(run_dir, fit_z=None):
         if "viscous part" in means:
             means["viscous part per unit local rate"] = [
                 v / r for v, r in zip(means["viscous part"], rate)]
+    if height:
+        means["chain height above the mid-plane"] = chain_height(run_dir, period)
     return means
 
 
@@ -107,6 +126,8 @@ def main():
     p.add_argument("--print", action="store_true", help="also print the means")
     p.add_argument("--fit-z", nargs="+", type=float, metavar="Z",
                    help="z ranges Z0 Z1 [Z0 Z1 ...] [L] of the profile bins to fit")
+    p.add_argument("--chain-height", action="store_true",
+                   help="also the chains' centre height above the mid-plane, cz - Lz/2 [L]")
     args = p.parse_args()
     fit_z = None
     if args.fit_z:
@@ -117,9 +138,9 @@ def main():
         fail(f"--labels takes one entry per run: {len(args.runs)} runs, {len(args.labels)} labels")
     labels = args.labels or [os.path.basename(os.path.normpath(r)) for r in args.runs]
 
-    runs = [(label, run_means(r, fit_z)) for label, r in zip(labels, args.runs)]
+    runs = [(label, run_means(r, fit_z, args.chain_height)) for label, r in zip(labels, args.runs)]
     quantities = ["eta/eta0", "structure stress", "viscous part", "clear-fluid shear rate",
-                  "viscous part per unit local rate"]
+                  "viscous part per unit local rate", "chain height above the mid-plane"]
     shown = [q for q in quantities if any(q in m for _, m in runs)]
     fig, axes = plt.subplots(len(shown), 1, figsize=(6, 2.4 * len(shown)), sharex=True,
                              squeeze=False)
@@ -130,7 +151,8 @@ def main():
                 if args.print:
                     print(f"{label}  {q}: " + ", ".join(f"{x:.4f}" for x in m[q]))
         units = {"eta/eta0": "", "clear-fluid shear rate": r" [$\dot\gamma$]",
-                 "viscous part per unit local rate": r" [$\eta_0$]"}
+                 "viscous part per unit local rate": r" [$\eta_0$]",
+                 "chain height above the mid-plane": " [L]"}
         ax.set_ylabel(q + units.get(q, r" [$\eta_0\dot\gamma$]"), fontsize=8)
         ax.grid(alpha=0.3)
     axes[0, 0].legend(fontsize=8)

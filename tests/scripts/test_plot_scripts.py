@@ -22,7 +22,7 @@ SCRIPTS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "
 OMEGA, SHEAR, F0, ETA0 = 0.004, 0.002, 4.0, 0.5
 
 
-def write_run(d, ly=5.0, chains=1, mean=0.9, omega=OMEGA):
+def write_run(d, ly=5.0, chains=1, mean=0.9, omega=OMEGA, cz=5.0):
     os.makedirs(d)
     beads = "".join(f"\n[[beads.bead]]\ncenter = [{3.0 + 2.004 * b}, {ly / 2}, {3.0 + 3 * c}]\n"
                     f"radius = 1.0\nchain = {c}\n" for c in range(chains) for b in range(3))
@@ -39,7 +39,7 @@ def write_run(d, ly=5.0, chains=1, mean=0.9, omega=OMEGA):
         for k in range(n + 1):
             t = 4 * period * k / n
             s.write(f"{k},{t!r},{mean + 0.3 * math.cos(2 * omega * t)!r}\n")
-            c.write(f"{k},{t!r},0,{omega * t - 0.2},{omega * t},0.2,4.0,0.004,0,5,{ly / 2},5,1\n")
+            c.write(f"{k},{t!r},0,{omega * t - 0.2},{omega * t},0.2,4.0,0.004,0,5,{ly / 2},{cz!r},1\n")
 
 
 def run(*args):
@@ -168,6 +168,18 @@ def checks(tmp):
           and all(abs(x - 0.97) < 1e-9 for x in rate)
           and all(abs(x - 0.8 / 0.97) < 2e-3 for x in per),
           f"clear-fluid shear rate 0.97 and viscous part per unit of it 0.8/0.97: {out.strip()}")
+    # --chain-height: the chain of pb sits on the mid-plane of its 10 L cell (cz = 5), that of
+    # a run written with cz = 5.3 0.3 above it, in every period.
+    write_run(os.path.join(tmp, "high"), cz=5.3)
+    out = run("plot_period_means.py", os.path.join(tmp, "pb"), os.path.join(tmp, "high"),
+              "--labels", "pb", "high", "--print", "--chain-height", "--output",
+              os.path.join(tmp, "ph.png"))
+    means = {line.split(":")[0]: [float(w) for w in line.split(":")[1].split(",")]
+             for line in out.splitlines() if ":" in line and not line.startswith("wrote")}
+    low, high = (means.get(f"{r}  chain height above the mid-plane") for r in ("pb", "high"))
+    check(low is not None and high is not None and len(low) == len(high) == 4
+          and all(abs(x) < 1e-12 for x in low) and all(abs(x - 0.3) < 1e-12 for x in high),
+          f"chain height above the mid-plane: 0 and 0.3 in each of four periods: {out.strip()}")
     # plot_stress_profile.py: five planes over four field periods; the structure stress is 0.5
     # everywhere in the first three, then 0.05 at the two outer planes and 0.1 inside, plus
     # 0.03 cos 2wt, and the viscous part 0.95 minus it; the middle plane is near a bead (NaN)
