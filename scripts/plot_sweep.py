@@ -300,8 +300,8 @@ def main():
                 print(f"{x:>24.6g} {g or '':>{w}} {n:>3} {mean:>9.4f} {sd:>9} {se:>7} {nb:>6}"
                       + (f" {nu:>10}" if args.unfinished else ""))
             x, y = [t[0] for t in table], [t[1] for t in table]
-            scale = (lambda n: 1 / math.sqrt(n)) if args.error_of_mean else (lambda n: 1.0)
-            e = [t[2] * scale(t[3]) if t[3] > 1 else 0.0 for t in table]
+            e = [(t[2] / math.sqrt(t[3]) if args.error_of_mean else t[2]) if t[3] > 1 else 0.0
+                 for t in table]
             broken = [t[4] > 0 for t in table]
             unfinished = [t[5] > 0 for t in table]
         else:

@@ -42,9 +42,14 @@ def write_run(d, ly=5.0, chains=1, mean=0.9, omega=OMEGA, cz=5.0):
             c.write(f"{k},{t!r},0,{omega * t - 0.2},{omega * t},0.2,4.0,0.004,0,5,{ly / 2},{cz!r},1\n")
 
 
+def call(*args):
+    """Runs scripts/ARGS[0] with the rest as its arguments."""
+    return subprocess.run([sys.executable, os.path.join(SCRIPTS, args[0]), *args[1:]],
+                          capture_output=True, text=True)
+
+
 def run(*args):
-    out = subprocess.run([sys.executable, os.path.join(SCRIPTS, args[0]), *args[1:]],
-                         capture_output=True, text=True)
+    out = call(*args)
     if out.returncode != 0:
         sys.exit(f"FAIL {args[0]}: exit {out.returncode}\n{out.stdout}\n{out.stderr}")
     return out.stdout
@@ -52,8 +57,7 @@ def run(*args):
 
 def run_failing(*args):
     """A script run expected to fail: its exit status and stderr."""
-    out = subprocess.run([sys.executable, os.path.join(SCRIPTS, args[0]), *args[1:]],
-                         capture_output=True, text=True)
+    out = call(*args)
     return out.returncode, out.stderr
 
 
