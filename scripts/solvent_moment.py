@@ -70,6 +70,12 @@ def load(path):
     return x / dx, lengths / dx, periodic, fluid
 
 
+def file_time(path):
+    """The time [T] a checkpoint or snapshot was written at, None if the file has none."""
+    with h5py.File(path, "r") as f:
+        return float(f.attrs["time"]) if "time" in f.attrs else None
+
+
 def min_image(r, lengths, periodic):
     """The separations r (last axis x, y, z) wrapped to their minimum image in place along the
     periodic directions; returns r."""
@@ -127,7 +133,9 @@ def main():
         edges = np.linspace(z.min(), z.max() + 1e-9, args.layers + 1)
         layer = np.array([s[(z >= lo) & (z < hi)].mean() for lo, hi in zip(edges, edges[1:])])
         series = 1.0 / np.mean(1.0 / layer)
-        print(f"{path}: {len(idx)} fluid particles, S mean {s.mean():.4f}, "
+        time = file_time(path)
+        at = "" if time is None else f" at t = {time:.1f} [T]"
+        print(f"{path}{at}: {len(idx)} fluid particles, S mean {s.mean():.4f}, "
               f"off the lattice planes {np.mean(off > 0.1):.2f}")
         print("  S by layer of z: " + " ".join(f"{v:.3f}" for v in layer))
         print(f"  eta_solvent/eta0 = {series / SLIDING_LATTICE_MOMENT:.4f} "

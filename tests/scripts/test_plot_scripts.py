@@ -414,7 +414,9 @@ def checks(tmp):
         f["bodies/position"] = np.zeros((2, 3))
         f.attrs["config"] = (f"[box]\nkind = \"walls\"\nlx = {n * dx}\nly = {n * dx}\n"
                              f"lz = {nz * dx}\n[fluid]\ndx = {dx}\n")
+        f.attrs["time"] = 1234.5
     out = run("solvent_moment.py", ckpt, "--layers", "4")
+    check("at t = 1234.5 [T]" in out, "solvent_moment: the file's time is printed")
     check(f"{n * n * nz} fluid particles" in out and "S mean 0.8822" in out
           and "off the lattice planes 0.00" in out,
           "solvent_moment: the lattice at rest has S = 0.8822 everywhere, no particle off its plane")
