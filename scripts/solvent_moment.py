@@ -13,13 +13,23 @@ particles more than 0.1 dx off the lattice planes in y or z (which the undisturb
 not move), a measure of the disorder.
 
   /usr/bin/python3 scripts/solvent_moment.py RUN/checkpoint.h5 [--layers N]
+
+With --plot OUT it also draws, against time (in field periods where the run has a rotating or
+oscillating field), the solvent estimate and the moment of the layer by each wall, one line a
+run (the files grouped by the run directory they lie in, RUN/ or RUN/snapshots/):
+
+  /usr/bin/python3 scripts/solvent_moment.py RUN_A/snapshots/snap_*.h5 RUN_B/snapshots/snap_*.h5 \
+      --plot solvent.png [--labels A B]
 """
 import argparse
+import os
 import sys
 import tomllib
 
 import h5py
 import numpy as np
+
+from magsph_csv import fail, field_omega, save
 
 SLIDING_LATTICE_MOMENT = 0.926914  # lattice_shear_moment(1, sliding) in src/magsph/setup/derived.cpp
 
@@ -76,6 +86,41 @@ def file_time(path):
         return float(f.attrs["time"]) if "time" in f.attrs else None
 
 
+def run_dir_of(path):
+    """The run directory a checkpoint (RUN/checkpoint.h5) or snapshot (RUN/snapshots/x.h5) lies
+    in."""
+    folder = os.path.dirname(os.path.abspath(path))
+    return os.path.dirname(folder) if os.path.basename(folder) == "snapshots" else folder
+
+
+def plot(results, labels, output):
+    """The solvent estimate and the wall layers' moments against time, one line a run; results
+    maps a run directory to its (time, estimate, layer moments) rows in the files' order."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, (top, bottom) = plt.subplots(2, 1, figsize=(7, 6), sharex=True)
+    units = set()
+    for (run, rows), label in zip(results.items(), labels):
+        omega = field_omega(run)
+        scale = omega / (2 * np.pi) if omega else 1.0
+        units.add("field periods" if omega else "[T]")
+        rows = sorted(rows, key=lambda row: row[0])
+        t = np.array([row[0] for row in rows]) * scale
+        line, = top.plot(t, [row[1] for row in rows], "o-", ms=3, label=label)
+        bottom.plot(t, [row[2][0] for row in rows], "o-", ms=3, color=line.get_color(),
+                    label=f"{label}, lower wall")
+        bottom.plot(t, [row[2][-1] for row in rows], "s--", ms=3, color=line.get_color(),
+                    label=f"{label}, upper wall")
+    bottom.axhline(SLIDING_LATTICE_MOMENT, color="grey", lw=0.8, ls=":")
+    top.set_ylabel("η_solvent / η0")
+    bottom.set_ylabel("moment of the layer by the wall")
+    bottom.set_xlabel("t (" + " or ".join(sorted(units)) + ")")
+    top.legend(fontsize=8)
+    bottom.legend(fontsize=7, ncol=2)
+    save(fig, output, "solvent_moment.png")
+
+
 def min_image(r, lengths, periodic):
     """The separations r (last axis x, y, z) wrapped to their minimum image in place along the
     periodic directions; returns r."""
@@ -122,7 +167,20 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("files", nargs="+", help="checkpoint.h5 or snapshot files")
     ap.add_argument("--layers", type=int, default=10, help="layers of z for the series mean")
+    ap.add_argument("--plot", metavar="OUT", help="also draw the estimate against time (PNG, PDF)")
+    ap.add_argument("--labels", nargs="+", help="one label a run for --plot")
     args = ap.parse_args()
+    if args.labels and not args.plot:
+        fail("--labels labels the lines of --plot; give --plot OUT")
+    runs = list(dict.fromkeys(run_dir_of(path) for path in args.files))
+    labels = args.labels or [os.path.basename(run) for run in runs]
+    if len(labels) != len(runs):
+        fail(f"--labels: {len(labels)} given for {len(runs)} runs")
+    if args.plot:
+        for path in args.files:
+            if file_time(path) is None:
+                fail(f"{path}: no time attribute to plot against")
+    results = {run: [] for run in runs}
     for path in args.files:
         x, lengths, periodic, fluid = load(path)
         idx, s = moments(x, lengths, periodic, fluid)
@@ -140,6 +198,10 @@ def main():
         print("  S by layer of z: " + " ".join(f"{v:.3f}" for v in layer))
         print(f"  eta_solvent/eta0 = {series / SLIDING_LATTICE_MOMENT:.4f} "
               f"(series mean {series:.4f} over the sliding lattice's {SLIDING_LATTICE_MOMENT})")
+        if args.plot:
+            results[run_dir_of(path)].append((time, series / SLIDING_LATTICE_MOMENT, layer))
+    if args.plot:
+        plot(results, labels, args.plot)
 
 
 if __name__ == "__main__":
