@@ -176,9 +176,10 @@ def main():
     labels = args.labels or [os.path.basename(run) for run in runs]
     if len(labels) != len(runs):
         fail(f"--labels: {len(labels)} given for {len(runs)} runs")
+    times = {path: file_time(path) for path in args.files}
     if args.plot:
-        for path in args.files:
-            if file_time(path) is None:
+        for path, time in times.items():
+            if time is None:
                 fail(f"{path}: no time attribute to plot against")
     results = {run: [] for run in runs}
     for path in args.files:
@@ -191,7 +192,7 @@ def main():
         edges = np.linspace(z.min(), z.max() + 1e-9, args.layers + 1)
         layer = np.array([s[(z >= lo) & (z < hi)].mean() for lo, hi in zip(edges, edges[1:])])
         series = 1.0 / np.mean(1.0 / layer)
-        time = file_time(path)
+        time = times[path]
         at = "" if time is None else f" at t = {time:.1f} [T]"
         print(f"{path}{at}: {len(idx)} fluid particles, S mean {s.mean():.4f}, "
               f"off the lattice planes {np.mean(off > 0.1):.2f}")

@@ -423,18 +423,21 @@ def checks(tmp):
     check(f"eta_solvent/eta0 = {0.8822 / 0.9269:.4f}" in out,
           f"solvent_moment: eta_solvent/eta0 = 0.8822 / 0.9269 = {0.8822 / 0.9269:.4f}")
     out = run("solvent_moment.py", ckpt, "--layers", "4", "--plot", os.path.join(tmp, "sm.png"))
-    check(os.path.exists(os.path.join(tmp, "sm.png")) and os.path.exists(os.path.join(tmp, "sm.pdf")),
+    check(os.path.exists(os.path.join(tmp, "sm.png"))
+          and os.path.exists(os.path.join(tmp, "sm.pdf")),
           "solvent_moment --plot: PNG and PDF written")
     code, err = run_failing("solvent_moment.py", ckpt, "--plot", os.path.join(tmp, "sm.png"),
                             "--labels", "a", "b")
-    check(code != 0 and "2 given for 1 runs" in err, "solvent_moment --plot: a label count that is not the runs' is refused")
+    check(code != 0 and "2 given for 1 runs" in err,
+          "solvent_moment --plot: a label count that is not the runs' is refused")
     timeless = os.path.join(tmp, "timeless.h5")
     with h5py.File(ckpt, "r") as f, h5py.File(timeless, "w") as g:
         f.copy("particles", g)
         f.copy("bodies", g)
         g.attrs["config"] = f.attrs["config"]
     code, err = run_failing("solvent_moment.py", timeless, "--plot", os.path.join(tmp, "sm.png"))
-    check(code != 0 and "no time attribute" in err, "solvent_moment --plot: a file without a time is refused")
+    check(code != 0 and "no time attribute" in err,
+          "solvent_moment --plot: a file without a time is refused")
 
     # velocity_noise.py on the same lattice, sheared at SHEAR along x with a checkerboard
     # eps (-1)^(i+j+k) along y on top: the linear shear is its own sphere mean, so in the core
