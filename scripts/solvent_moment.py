@@ -147,20 +147,83 @@ def sphere_chunks(x, lengths, periodic, rows_order, cand_order, chunk=256):
         yield start, rows, cand, min_image(x[rows, None, :] - x[None, cand, :], lengths, periodic)
 
 
+def cell_grid(x, lengths, periodic, reach=2):
+    """Cells at least 3/reach wide (3 is the cut-off) over the particles x: (origin, span,
+    cells along each axis, reach), or None when a periodic direction is too short for 2 reach + 1
+    distinct cells."""
+    lo = np.where(periodic, 0.0, x.min(axis=0))
+    span = np.where(periodic, lengths, x.max(axis=0) - lo + 1e-9)
+    n = np.maximum((span * reach // 3.0).astype(int), 1)
+    return None if np.any(periodic & (n < 2 * reach + 1)) else (lo, span, n, reach)
+
+
+def cell_blocks(x, lengths, periodic, rows, grid, batch=64):
+    """The particles rows binned into the cells of grid (from cell_grid), met against
+    all particles of the cells within reach of theirs, a batch of cells at a time: yields
+    (members, cand, r), members (k,) the rows of the batch, cand (k, m) their candidates (-1 for
+    padding) and r (k, m, 3) the minimum-image separations x_i - x_j (NaN at padding)."""
+    lo, span, n, reach = grid
+    c = np.floor((x - lo) / (span / n)).astype(int)
+    c = np.where(periodic, c % n, np.clip(c, 0, n - 1))
+    flat = (c[:, 0] * n[1] + c[:, 1]) * n[2] + c[:, 2]
+    ncell = int(np.prod(n))
+
+    def table(members):
+        """cell -> its particles among members, padded with -1; one extra empty cell last."""
+        order = members[np.argsort(flat[members], kind="stable")]
+        counts = np.bincount(flat[order], minlength=ncell)
+        start = np.concatenate([[0], np.cumsum(counts)])
+        out = np.full((ncell + 1, max(int(counts.max()), 1)), -1)
+        out[flat[order], np.arange(len(order)) - start[flat[order]]] = order
+        return out
+
+    everyone, own = table(np.arange(len(x))), table(rows)
+    cells = np.stack(np.unravel_index(np.arange(ncell), n), axis=1)
+    steps = np.arange(-reach, reach + 1)
+    offsets = np.stack(np.meshgrid(steps, steps, steps, indexing="ij"), axis=-1).reshape(-1, 3)
+    xp = np.vstack([x, np.full((1, 3), np.nan)])  # index -1: padding
+    for first in range(0, ncell, batch):
+        around = cells[first:first + batch, None, :] + offsets[None, :, :]
+        outside = np.any(~periodic & ((around < 0) | (around >= n)), axis=2)
+        around %= n
+        around = (around[..., 0] * n[1] + around[..., 1]) * n[2] + around[..., 2]
+        around[outside] = ncell  # the empty cell
+        cand = everyone[around].reshape(around.shape[0], -1)
+        cand = np.take_along_axis(cand, np.argsort(cand < 0, axis=1, kind="stable"), axis=1)
+        cand = cand[:, :max(int((cand >= 0).sum(axis=1).max()), 1)]  # the padding cut off
+        members = own[first:min(first + batch, ncell)]
+        keep = members.ravel() >= 0
+        if not keep.any():
+            continue
+        pairs = np.repeat(cand, members.shape[1], axis=0)[keep]
+        mine = members.ravel()[keep]
+        with np.errstate(invalid="ignore"):
+            r = min_image(xp[mine][:, None, :] - xp[pairs], lengths, periodic)
+        yield mine, pairs, r
+
+
 def moments(x, lengths, periodic, fluid, chunk=256):
     """S_i for the fluid particles (lattice units, h = 1, cut-off 3)."""
     idx = np.where(fluid)[0]
-    idx = idx[np.argsort(x[idx, 2], kind="stable")]  # chunks of nearby z
-    order = np.argsort(x[:, 2], kind="stable")
-    out = np.empty(len(idx))
-    for start, rows, _, r in sphere_chunks(x, lengths, periodic, idx, order, chunk):
-        d = np.sqrt(np.einsum("ijk,ijk->ij", r, r))
-        w, dw = quintic(d)
-        dens = w.sum(axis=1)
-        safe = np.where(d > 0, d, 1.0)
-        m = np.where(d > 0, dw * r[..., 0] ** 2 * r[..., 2] ** 2 / safe ** 3, 0.0)
-        out[start:start + len(rows)] = -5.0 * m.sum(axis=1) / dens ** 2
-    return idx, out
+    grid = cell_grid(x, lengths, periodic)
+    if grid is not None:
+        blocks = cell_blocks(x, lengths, periodic, idx, grid)
+    else:  # a periodic box under five cells across: every particle (or the z slab's) a candidate
+        idx = idx[np.argsort(x[idx, 2], kind="stable")]  # chunks of nearby z
+        order = np.argsort(x[:, 2], kind="stable")
+        blocks = ((rows, cand, r) for _, rows, cand, r
+                  in sphere_chunks(x, lengths, periodic, idx, order, chunk))
+    rows_all, out = [], []
+    for rows, _, r in blocks:
+        with np.errstate(invalid="ignore"):
+            d = np.sqrt(np.einsum("ijk,ijk->ij", r, r))
+            w, dw = quintic(d)
+            dens = w.sum(axis=1)
+            safe = np.where(d > 0, d, 1.0)
+            m = np.where(d > 0, dw * r[..., 0] ** 2 * r[..., 2] ** 2 / safe ** 3, 0.0)
+        rows_all.append(rows)
+        out.append(-5.0 * m.sum(axis=1) / dens ** 2)
+    return np.concatenate(rows_all), np.concatenate(out)
 
 
 def main():

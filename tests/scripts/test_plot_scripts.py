@@ -422,6 +422,19 @@ def checks(tmp):
           "solvent_moment: the lattice at rest has S = 0.8822 everywhere, no particle off its plane")
     check(f"eta_solvent/eta0 = {0.8822 / 0.9269:.4f}" in out,
           f"solvent_moment: eta_solvent/eta0 = 0.8822 / 0.9269 = {0.8822 / 0.9269:.4f}")
+    # periodic lattices: 9 sites across take the cell search, 6 the every-particle fallback
+    for m in (9, 6):
+        grid = (np.indices((m, m, m)).reshape(3, -1).T + 0.5) * dx
+        periodic = os.path.join(tmp, f"periodic{m}.h5")
+        with h5py.File(periodic, "w") as f:
+            f["particles/x"] = grid
+            f["bodies/position"] = np.zeros((0, 3))
+            f.attrs["config"] = (f"[box]\nkind = \"periodic\"\nlx = {m * dx}\nly = {m * dx}\n"
+                                 f"lz = {m * dx}\n[fluid]\ndx = {dx}\n")
+        out = run("solvent_moment.py", periodic, "--layers", "3")
+        check(f"{m ** 3} fluid particles" in out and "S mean 0.8822" in out
+              and "S by layer of z: 0.882 0.882 0.882" in out,
+              f"solvent_moment: a periodic lattice {m} sites across has S = 0.8822 everywhere")
     out = run("solvent_moment.py", ckpt, "--layers", "4", "--plot", os.path.join(tmp, "sm.png"))
     check(os.path.exists(os.path.join(tmp, "sm.png"))
           and os.path.exists(os.path.join(tmp, "sm.pdf")),
