@@ -93,9 +93,12 @@ def run_dir_of(path):
     return os.path.dirname(folder) if os.path.basename(folder) == "snapshots" else folder
 
 
-def plot(results, labels, output):
-    """The solvent estimate and the wall layers' moments against time, one line a run; results
-    maps a run directory to its (time, estimate, layer moments) rows in the files' order."""
+def plot(results, labels, output, top_label="η_solvent / η0",
+         bottom_label="moment of the layer by the wall", reference=SLIDING_LATTICE_MOMENT,
+         name="solvent_moment.png"):
+    """A value and the wall layers' values against time, one line a run; results maps a run
+    directory to its (time, value, layer values) rows in the files' order; reference, if not
+    None, is drawn as a dotted line under the layers."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -112,13 +115,44 @@ def plot(results, labels, output):
                     label=f"{label}, lower wall")
         bottom.plot(t, [row[2][-1] for row in rows], "s--", ms=3, color=line.get_color(),
                     label=f"{label}, upper wall")
-    bottom.axhline(SLIDING_LATTICE_MOMENT, color="grey", lw=0.8, ls=":")
-    top.set_ylabel("η_solvent / η0")
-    bottom.set_ylabel("moment of the layer by the wall")
+    if reference is not None:
+        bottom.axhline(reference, color="grey", lw=0.8, ls=":")
+    top.set_ylabel(top_label)
+    bottom.set_ylabel(bottom_label)
     bottom.set_xlabel("t (" + " or ".join(sorted(units)) + ")")
     top.legend(fontsize=8)
     bottom.legend(fontsize=7, ncol=2)
-    save(fig, output, "solvent_moment.png")
+    save(fig, output, name)
+
+
+def run_labels(args):
+    """The runs args.files lie in (in the files' order) and a label for each (args.labels or
+    the run directory's name); refuses labels without --plot and a label count that is not the
+    runs'."""
+    if args.labels and not args.plot:
+        fail("--labels labels the lines of --plot; give --plot OUT")
+    runs = list(dict.fromkeys(run_dir_of(path) for path in args.files))
+    labels = args.labels or [os.path.basename(run) for run in runs]
+    if len(labels) != len(runs):
+        fail(f"--labels: {len(labels)} given for {len(runs)} runs")
+    return runs, labels
+
+
+def file_times(args):
+    """Each of args.files' times (None where it has none); with --plot a file without one is
+    refused, before any work."""
+    times = {path: file_time(path) for path in args.files}
+    if args.plot:
+        for path, time in times.items():
+            if time is None:
+                fail(f"{path}: no time attribute to plot against")
+    return times
+
+
+def by_layer(z, values, layers):
+    """The mean of values over each of layers equal layers of z spanning z's range."""
+    edges = np.linspace(z.min(), z.max() + 1e-9, layers + 1)
+    return np.array([values[(z >= lo) & (z < hi)].mean() for lo, hi in zip(edges, edges[1:])])
 
 
 def min_image(r, lengths, periodic):
@@ -233,17 +267,8 @@ def main():
     ap.add_argument("--plot", metavar="OUT", help="also draw the estimate against time (PNG, PDF)")
     ap.add_argument("--labels", nargs="+", help="one label a run for --plot")
     args = ap.parse_args()
-    if args.labels and not args.plot:
-        fail("--labels labels the lines of --plot; give --plot OUT")
-    runs = list(dict.fromkeys(run_dir_of(path) for path in args.files))
-    labels = args.labels or [os.path.basename(run) for run in runs]
-    if len(labels) != len(runs):
-        fail(f"--labels: {len(labels)} given for {len(runs)} runs")
-    times = {path: file_time(path) for path in args.files}
-    if args.plot:
-        for path, time in times.items():
-            if time is None:
-                fail(f"{path}: no time attribute to plot against")
+    runs, labels = run_labels(args)
+    times = file_times(args)
     results = {run: [] for run in runs}
     for path in args.files:
         x, lengths, periodic, fluid = load(path)
@@ -252,8 +277,7 @@ def main():
         # distance of y and z from the nearest lattice plane (sites at (k + 1/2) dx)
         yz = x[idx, 1:] - 0.5
         off = np.abs(yz - np.round(yz)).max(axis=1)
-        edges = np.linspace(z.min(), z.max() + 1e-9, args.layers + 1)
-        layer = np.array([s[(z >= lo) & (z < hi)].mean() for lo, hi in zip(edges, edges[1:])])
+        layer = by_layer(z, s, args.layers)
         series = 1.0 / np.mean(1.0 / layer)
         time = times[path]
         at = "" if time is None else f" at t = {time:.1f} [T]"

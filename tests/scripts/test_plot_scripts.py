@@ -468,10 +468,30 @@ def checks(tmp):
         f["particles/v"] = vel
         f.attrs["config"] = f.attrs["config"] + f"[flow]\nshear_rate = {SHEAR}\n"
     out = run("velocity_noise.py", ckpt)
-    got = [float(w.rstrip(")")) for w in out.split() if w[0].isdigit() and "." in w][-2:]
+    line = next(l for l in out.split("\n") if "velocity noise rms" in l)
+    got = [float(w.rstrip(")")) for w in line.split() if w[0].isdigit() and "." in w][-2:]
     check(len(got) == 2 and all(abs(g - expected) < 6e-5 for g in got),
           f"velocity_noise: a checkerboard of 0.1 gamma_dot dx on the shear gives "
           f"0.1 |1 - c/n| = {expected:.4f} in the core: {got}")
+    # by layer, one lattice plane a layer: the plane k + 1/2 from the nearer wall averages over
+    # the offsets no further in z than that, so planes 0 and 1 see a disc and a slab of three
+    out = run("velocity_noise.py", ckpt, "--layers", str(nz))
+    layer = [float(w) for w in out.split("by layer of z:")[1].split()]
+
+    def sphere_part(k):
+        near = min(k, nz - 1 - k) + 0.5
+        part = offsets[np.abs(offsets[:, 2]) <= near]
+        return 0.1 * abs(1 - np.sum((-1.0) ** part.sum(axis=1)) / len(part))
+
+    want = [sphere_part(k) for k in range(nz)]
+    check(len(layer) == nz and all(abs(g - w) < 6e-4 for g, w in zip(layer, want))
+          and abs(want[0] - want[2]) > 0.01,
+          f"velocity_noise --layers: each plane's checkerboard seen through its part of the "
+          f"sphere, {want[0]:.3f}, {want[1]:.3f}, {want[2]:.3f} from the wall: {layer[:3]}")
+    out = run("velocity_noise.py", ckpt, "--plot", os.path.join(tmp, "vn.png"))
+    check(os.path.exists(os.path.join(tmp, "vn.png"))
+          and os.path.exists(os.path.join(tmp, "vn.pdf")),
+          "velocity_noise --plot: PNG and PDF written")
 
 
     # stress_planes.py on a lattice between no walls, sheared at SHEAR: with the pressure
