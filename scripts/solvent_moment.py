@@ -236,19 +236,24 @@ def cell_blocks(x, lengths, periodic, rows, grid, batch=64):
         yield mine, pairs, r
 
 
-def moments(x, lengths, periodic, fluid, chunk=256):
-    """S_i for the fluid particles (lattice units, h = 1, cut-off 3)."""
-    idx = np.where(fluid)[0]
+def neighbour_blocks(x, lengths, periodic, rows, chunk=256):
+    """The particles rows against their candidates, by cell_blocks, or where a periodic
+    direction is too short for its cells by sphere_chunks (every particle, or those of the z
+    slab, a candidate): yields (members, cand, r) as cell_blocks does, cand (k, m)."""
     grid = cell_grid(x, lengths, periodic)
     if grid is not None:
-        blocks = cell_blocks(x, lengths, periodic, idx, grid)
-    else:  # a periodic box under five cells across: every particle (or the z slab's) a candidate
-        idx = idx[np.argsort(x[idx, 2], kind="stable")]  # chunks of nearby z
-        order = np.argsort(x[:, 2], kind="stable")
-        blocks = ((rows, cand, r) for _, rows, cand, r
-                  in sphere_chunks(x, lengths, periodic, idx, order, chunk))
+        yield from cell_blocks(x, lengths, periodic, rows, grid)
+        return
+    rows = rows[np.argsort(x[rows, 2], kind="stable")]  # chunks of nearby z
+    order = np.argsort(x[:, 2], kind="stable")
+    for _, members, cand, r in sphere_chunks(x, lengths, periodic, rows, order, chunk):
+        yield members, np.broadcast_to(cand, (len(members), len(cand))), r
+
+
+def moments(x, lengths, periodic, fluid, chunk=256):
+    """S_i for the fluid particles (lattice units, h = 1, cut-off 3)."""
     rows_all, out = [], []
-    for rows, _, r in blocks:
+    for rows, _, r in neighbour_blocks(x, lengths, periodic, np.where(fluid)[0], chunk):
         with np.errstate(invalid="ignore"):
             d = np.sqrt(np.einsum("ijk,ijk->ij", r, r))
             w, dw = quintic(d)

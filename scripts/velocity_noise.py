@@ -30,8 +30,8 @@ import h5py
 import numpy as np
 
 from magsph_csv import fail
-from solvent_moment import (by_layer, cell_blocks, cell_grid, file_times, load, min_image,
-                            plot, run_dir_of, run_labels, sphere_chunks)
+from solvent_moment import (by_layer, file_times, load, min_image, neighbour_blocks, plot,
+                            run_dir_of, run_labels)
 
 
 def noise(x, v, lengths, periodic, fluid, chunk=256):
@@ -39,21 +39,12 @@ def noise(x, v, lengths, periodic, fluid, chunk=256):
     velocity of the fluid particles within the cut-off of i and no further from it in z than
     it lies from the nearer wall, a region symmetric in z about i, so that a linear shear is its
     own mean by the walls too. Returns the fluid particles' indices and their dv."""
-    idx = np.where(fluid)[0]
     reach = np.full(len(x), 3.0) if periodic[2] else \
         np.clip(np.minimum(x[:, 2], lengths[2] - x[:, 2]), 0.0, 3.0)
-    grid = cell_grid(x, lengths, periodic)
-    if grid is not None:
-        blocks = cell_blocks(x, lengths, periodic, idx, grid)
-    else:  # a periodic box under five cells across: every particle (or the z slab's) a candidate
-        order = np.argsort(x[:, 2], kind="stable")
-        idx = idx[np.argsort(x[idx, 2], kind="stable")]
-        blocks = ((rows, np.broadcast_to(cand, (len(rows), len(cand))), r) for _, rows, cand, r
-                  in sphere_chunks(x, lengths, periodic, idx, order, chunk))
     rows_all, out = [], []
     vp = np.vstack([v, np.zeros((1, 3))])  # index -1: padding
     fp = np.append(fluid, False)
-    for rows, cand, r in blocks:
+    for rows, cand, r in neighbour_blocks(x, lengths, periodic, np.where(fluid)[0], chunk):
         with np.errstate(invalid="ignore"):
             inside = (np.einsum("ijk,ijk->ij", r, r) < 9.0) & fp[cand] \
                 & (np.abs(r[..., 2]) <= reach[rows, None])
@@ -130,7 +121,8 @@ def main():
             results[run_dir_of(path)].append((times[path], rms(core), layer))
     if args.plot:
         plot(results, labels, args.plot,
-             top_label="velocity noise / (γ̇ Δr),\n3 Δr or more from the walls", bottom_label="noise in the layer by the wall", reference=None,
+             top_label="velocity noise / (γ̇ Δr),\n3 Δr or more from the walls",
+             bottom_label="noise in the layer by the wall", reference=None,
              name="velocity_noise.png")
 
 
